@@ -4,6 +4,7 @@
 
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
+#include "dem/gather.hpp"
 #include "dem/repose_angle.hpp"
 #include "io/timeseries_csv.hpp"
 #include "scenarios/dem_run.hpp"
@@ -45,14 +46,13 @@ config::Schema make_schema() {
   return s;
 }
 
-dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& solver,
-                               MPI_Comm comm) {
-  // Every rank holds every particle (replicated data), so rank 0 measures them all.
+dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& solver) {
+  // Rank 0 measures the whole pile; the others return an empty (invalid) result.
   std::vector<Vec3> x;
   std::vector<double> r;
   const double vmax = cfg.real("pile", "settled_speed");
   const double base = cfg.real("pile", "base_z");
-  const auto& P = solver.particles;
+  const dem::GatheredParticles P = dem::gather_owned(solver, 0);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if ((P.flags[i] & dem::kFixed) || norm(P.v[i]) > vmax || P.x[i].z < base) continue;
     x.push_back(P.x[i]);
@@ -70,7 +70,7 @@ int run_pile(const config::Config& cfg, const RunContext& ctx) {
 
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
-  const dem::ReposeResult pile = measure_pile(cfg, *setup.solver, ctx.comm);
+  const dem::ReposeResult pile = measure_pile(cfg, *setup.solver);
   summary.set("repose.valid", pile.valid);
   summary.set("repose.angle_deg", pile.angle_deg);
   summary.set("repose.std_deg", pile.std_deg);

@@ -1,0 +1,66 @@
+#include "dem/gather.hpp"
+
+#include "dem/solver.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace pstac::dem {
+
+namespace {
+
+// Packs one particle into a fixed record of doubles so that a single Gatherv moves it.
+constexpr int kRecord = 10; // gid, x(3), v(3), radius, material, flags
+
+} // namespace
+
+GatheredParticles gather_owned(const Solver& solver, int root) {
+  MPI_Comm comm = solver.comm();
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &nranks);
+  const auto& P = solver.particles;
+  const auto& owned = solver.owned_indices();
+  std::vector<double> send;
+  send.reserve(owned.size() * kRecord);
+  for (const std::int32_t i : owned) {
+    // gids stay below 2^53, so a double carries them exactly.
+    send.insert(send.end(), {static_cast<double>(P.gid[i]), P.x[i].x, P.x[i].y, P.x[i].z,
+                             P.v[i].x, P.v[i].y, P.v[i].z, P.radius[i],
+                             static_cast<double>(P.material[i]), static_cast<double>(P.flags[i])});
+  }
+  const int mine = static_cast<int>(send.size());
+  std::vector<int> counts(nranks), displs(nranks, 0);
+  if (root < 0)
+    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  else
+    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm);
+  std::partial_sum(counts.begin(), counts.end() - 1, displs.begin() + 1);
+  const bool receives = root < 0 || rank == root;
+  std::vector<double> all(receives ? displs.back() + counts.back() : 0);
+  if (root < 0)
+    MPI_Allgatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                   MPI_DOUBLE, comm);
+  else
+    MPI_Gatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                MPI_DOUBLE, root, comm);
+  GatheredParticles g;
+  if (!receives) return g;
+  const std::size_t n = all.size() / kRecord;
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return all[a * kRecord] < all[b * kRecord]; });
+  for (const std::size_t k : order) {
+    const double* r = &all[k * kRecord];
+    g.gid.push_back(static_cast<std::int64_t>(r[0]));
+    g.x.push_back({r[1], r[2], r[3]});
+    g.v.push_back({r[4], r[5], r[6]});
+    g.radius.push_back(r[7]);
+    g.material.push_back(static_cast<std::int32_t>(r[8]));
+    g.flags.push_back(static_cast<std::uint32_t>(r[9]));
+  }
+  return g;
+}
+
+} // namespace pstac::dem

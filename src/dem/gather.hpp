@@ -1,0 +1,29 @@
+// Gathers the owned particles of every rank onto one rank, ordered by global id (for probes
+// and measurements that need the whole set, e.g. a pile's free surface).
+#pragma once
+
+#include "core/vec3.hpp"
+
+#include <cstdint>
+#include <mpi.h>
+#include <vector>
+
+namespace pstac::dem {
+
+class Solver;
+
+struct GatheredParticles {
+  std::vector<std::int64_t> gid;
+  std::vector<Vec3> x, v;
+  std::vector<double> radius;
+  std::vector<std::int32_t> material;
+  std::vector<std::uint32_t> flags;
+  std::size_t size() const { return gid.size(); }
+};
+
+// Collective over solver.comm(). Only `root` receives the particles (others get an empty set);
+// root = -1 gives every rank the whole set. The solver's store may hold ghost copies and only
+// part of the particles on each rank: never loop over solver.particles for global answers.
+GatheredParticles gather_owned(const Solver& solver, int root = 0);
+
+} // namespace pstac::dem
