@@ -6,7 +6,10 @@
 
 #include <cstdint>
 #include <mpi.h>
+#include <span>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace pstac::dem {
@@ -20,10 +23,24 @@ public:
   // Particles were re-sorted, inserted, removed or moved a skin: rebuild search structures.
   // Per-contact state must be keyed by global id, not by index.
   virtual void on_rebuild(const ParticleStore& p) = 0;
-  // Adds forces and torques on the owned particles `owned` (indices into p).
+  // Adds forces and torques on the owned particles `owned` (indices into p; p also holds
+  // ghost copies of other ranks' particles, which get no force here).
   virtual void add_forces(ParticleStore& p, const std::vector<std::int32_t>& owned, double dt) = 0;
   // Sums per-rank results (force, torque on the body) over `comm`; collective.
   virtual void reduce(MPI_Comm comm) = 0;
+
+  // Migration: per-particle state (e.g. contact springs) of the particles in `leaving`, which
+  // move to another rank, is removed here and returned as words per gid; the receiving rank
+  // gets it back through put_particle_state(). Bodies without such state keep the defaults.
+  virtual void take_particle_state(const std::unordered_set<std::int64_t>& leaving,
+                                   std::unordered_map<std::int64_t, std::vector<double>>& out) {
+    (void)leaving;
+    (void)out;
+  }
+  virtual void put_particle_state(std::int64_t gid, std::span<const double> words) {
+    (void)gid;
+    (void)words;
+  }
 };
 
 } // namespace pstac::dem

@@ -10,7 +10,7 @@ namespace pstac::dem {
 namespace {
 
 // Packs one particle into a fixed record of doubles so that a single Gatherv moves it.
-constexpr int kRecord = 10; // gid, x(3), v(3), radius, material, flags
+constexpr int kRecord = 11; // gid, x(3), v(3), radius, mass, material, flags
 
 } // namespace
 
@@ -25,8 +25,8 @@ GatheredParticles gather_owned(const Solver& solver, int root) {
   send.reserve(owned.size() * kRecord);
   for (const std::int32_t i : owned) {
     // gids stay below 2^53, so a double carries them exactly.
-    send.insert(send.end(), {static_cast<double>(P.gid[i]), P.x[i].x, P.x[i].y, P.x[i].z,
-                             P.v[i].x, P.v[i].y, P.v[i].z, P.radius[i],
+    send.insert(send.end(), {static_cast<double>(P.gid[i]), P.x[i].x, P.x[i].y, P.x[i].z, P.v[i].x,
+                             P.v[i].y, P.v[i].z, P.radius[i], P.mass[i],
                              static_cast<double>(P.material[i]), static_cast<double>(P.flags[i])});
   }
   const int mine = static_cast<int>(send.size());
@@ -42,8 +42,8 @@ GatheredParticles gather_owned(const Solver& solver, int root) {
     MPI_Allgatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
                    MPI_DOUBLE, comm);
   else
-    MPI_Gatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                MPI_DOUBLE, root, comm);
+    MPI_Gatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                root, comm);
   GatheredParticles g;
   if (!receives) return g;
   const std::size_t n = all.size() / kRecord;
@@ -57,8 +57,9 @@ GatheredParticles gather_owned(const Solver& solver, int root) {
     g.x.push_back({r[1], r[2], r[3]});
     g.v.push_back({r[4], r[5], r[6]});
     g.radius.push_back(r[7]);
-    g.material.push_back(static_cast<std::int32_t>(r[8]));
-    g.flags.push_back(static_cast<std::uint32_t>(r[9]));
+    g.mass.push_back(r[8]);
+    g.material.push_back(static_cast<std::int32_t>(r[9]));
+    g.flags.push_back(static_cast<std::uint32_t>(r[10]));
   }
   return g;
 }

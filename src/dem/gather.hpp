@@ -15,7 +15,7 @@ class Solver;
 struct GatheredParticles {
   std::vector<std::int64_t> gid;
   std::vector<Vec3> x, v;
-  std::vector<double> radius;
+  std::vector<double> radius, mass;
   std::vector<std::int32_t> material;
   std::vector<std::uint32_t> flags;
   std::size_t size() const { return gid.size(); }

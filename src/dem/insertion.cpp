@@ -68,6 +68,11 @@ private:
 Inserter::Inserter(InsertSpec spec)
     : spec_(std::move(spec)), rng_(spec_.seed), next_batch_(spec_.start) {}
 
+bool Inserter::due(double t) const {
+  if (done_ || t + 1e-15 < spec_.start) return false;
+  return spec_.mode != InsertSpec::Mode::Pour || t + 1e-15 >= next_batch_;
+}
+
 std::size_t Inserter::insert_due(double t, ParticleStore& p, std::int64_t& next_gid) {
   if (done_ || t + 1e-15 < spec_.start) return 0;
   switch (spec_.mode) {

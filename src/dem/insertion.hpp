@@ -41,6 +41,8 @@ public:
   // existing particles or each other. `next_gid` is advanced.
   std::size_t insert_due(double t, ParticleStore& p, std::int64_t& next_gid);
   bool finished() const { return done_; }
+  // Whether insert_due(t, ...) would try to insert now (cheap; no particles are looked at).
+  bool due(double t) const;
   long inserted() const { return inserted_; }
   // Particles asked for but not placed: for lattice/random, those that found no free space
   // (random sequential addition jams near a solid fraction of 0.3); for a pour, those still

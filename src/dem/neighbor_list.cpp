@@ -47,66 +47,50 @@ void CellGrid::bin(const std::vector<Vec3>& x) {
   for (std::size_t i = 0; i < n; ++i) order_[fill[cell_[i]]++] = static_cast<std::int32_t>(i);
 }
 
-void NeighborList::build(const ParticleStore& p, const Domain& domain) {
+void NeighborList::build(const ParticleStore& p, std::size_t owned) {
   const std::size_t n = p.size();
+  offsets.assign(owned + 1, 0);
+  neighbors.clear(); // keeps its capacity between builds
+  ++builds;
+  if (n == 0) return;
+  // The grid covers the local particles (owned and ghosts) only: ghosts already sit at their
+  // periodic images, so it is never periodic itself.
   double rmax = 0.0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  const double cutoff_max = 2.0 * rmax + skin;
-  grid_.setup(domain, cutoff_max > 0.0 ? cutoff_max : 1.0);
+  Domain box;
+  box.lo = box.hi = p.x[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    rmax = std::max(rmax, p.radius[i]);
+    box.lo = {std::min(box.lo.x, p.x[i].x), std::min(box.lo.y, p.x[i].y),
+              std::min(box.lo.z, p.x[i].z)};
+    box.hi = {std::max(box.hi.x, p.x[i].x), std::max(box.hi.y, p.x[i].y),
+              std::max(box.hi.z, p.x[i].z)};
+  }
+  const double cell = std::max(2.0 * rmax + skin, 1e-12);
+  box.lo = box.lo - Vec3{cell, cell, cell};
+  box.hi = box.hi + Vec3{cell, cell, cell};
+  grid_.setup(box, cell);
   grid_.bin(p.x);
 
-  const Vec3 L = domain.length();
-  for (int code = 0; code < 27; ++code)
-    shifts_[code] = {L.x * (code % 3 - 1), L.y * ((code / 3) % 3 - 1), L.z * (code / 9 - 1)};
-  const bool periodic = domain.periodic[0] || domain.periodic[1] || domain.periodic[2];
-
-  offsets.assign(n + 1, 0);
-  neighbors.clear(); // keeps its capacity between builds
-  image.clear();
   const auto& start = grid_.start();
   const auto& order = grid_.order();
-  const auto& cell = grid_.cell_index();
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto& cellix = grid_.cell_index();
+  for (std::size_t i = 0; i < owned; ++i) {
     offsets[i] = static_cast<std::int32_t>(neighbors.size());
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i] + skin;
-    grid_.for_each_adjacent(cell[i], [&](int c) {
+    grid_.for_each_adjacent(cellix[i], [&](int c) {
       for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
         const std::int32_t j = order[k];
-        if (j <= static_cast<std::int32_t>(i)) continue;
+        if (j == static_cast<std::int32_t>(i)) continue;
         const double cut = ri + p.radius[j];
-        const Vec3 raw = xi - p.x[j];
-        const Vec3 d = periodic ? domain.displacement(xi, p.x[j]) : raw;
-        if (norm2(d) >= cut * cut) continue;
+        if (norm2(xi - p.x[j]) >= cut * cut) continue;
         neighbors.push_back(j);
-        // Image offsets are exact multiples of L: recover them from raw - d.
-        const Vec3 img = raw - d;
-        const int ix = L.x > 0 ? static_cast<int>(std::lround(img.x / L.x)) : 0;
-        const int iy = L.y > 0 ? static_cast<int>(std::lround(img.y / L.y)) : 0;
-        const int iz = L.z > 0 ? static_cast<int>(std::lround(img.z / L.z)) : 0;
-        image.push_back(static_cast<std::uint8_t>((ix + 1) + 3 * (iy + 1) + 9 * (iz + 1)));
       }
     });
+    std::sort(neighbors.begin() + offsets[i], neighbors.end(),
+              [&](std::int32_t a, std::int32_t b) { return p.gid[a] < p.gid[b]; });
   }
-  offsets[n] = static_cast<std::int32_t>(neighbors.size());
-  x_at_build_ = p.x;
-  ++builds;
-}
-
-bool NeighborList::needs_rebuild(const ParticleStore& p, const Domain& domain,
-                                 long steps_since) const {
-  if (x_at_build_.size() != p.size()) return true;
-  if (mode == Mode::Interval) return steps_since >= interval;
-  const double limit2 = 0.25 * skin * skin;
-  // A position wrapped across a periodic side has not moved: use the minimum image there.
-  if (domain.periodic[0] || domain.periodic[1] || domain.periodic[2]) {
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (norm2(domain.displacement(p.x[i], x_at_build_[i])) > limit2) return true;
-    return false;
-  }
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
-  return false;
+  offsets[owned] = static_cast<std::int32_t>(neighbors.size());
 }
 
 } // namespace pstac::dem

@@ -1,4 +1,4 @@
-// Cell-binned Verlet neighbour list with a skin (half list: each pair once, j > i).
+// Cell-binned Verlet neighbour list with a skin (full list of the owned particles' rows).
 #pragma once
 
 #include "dem/domain.hpp"
@@ -31,6 +31,11 @@ private:
   std::vector<std::int32_t> start_, order_, cell_;
 };
 
+// Full Verlet list for the owned particles of a rank: row i (i < owned) lists every local
+// particle j (owned or ghost, j != i) with |x_i - x_j| < r_i + r_j + skin, ordered by global
+// id. Each owner sums the forces of its own rows in that order, so a particle's force does not
+// depend on how the particles are spread over ranks or stored. Periodic images are ghosts
+// (positions already shifted), so rows need no image codes.
 class NeighborList {
 public:
   // Rebuild when any particle moved more than half the skin since the last build
@@ -41,26 +46,19 @@ public:
   Mode mode = Mode::Displacement;
   long interval = 100;
 
-  void build(const ParticleStore& p, const Domain& domain);
-  bool needs_rebuild(const ParticleStore& p, const Domain& domain, long steps_since) const;
+  // Rows for particles [0, owned) of p, candidates among all of p.
+  void build(const ParticleStore& p, std::size_t owned);
 
   // CSR layout: neighbours of i are neighbors[offsets[i] .. offsets[i+1]).
   std::vector<std::int32_t> offsets;
   std::vector<std::int32_t> neighbors;
-  // Periodic image of each entry: x_i - x_j - shift(k) is the pair's separation. Positions
-  // are wrapped only at builds, so the image found then stays right until the next build.
-  std::vector<std::uint8_t> image;
   long builds = 0;
 
-  const Vec3& shift(std::size_t k) const { return shifts_[image[k]]; }
-
-  std::size_t pair_count() const { return neighbors.size(); }
-  const CellGrid& grid() const { return grid_; }
+  std::size_t entry_count() const { return neighbors.size(); }
+  std::size_t rows() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 
 private:
   CellGrid grid_;
-  std::vector<Vec3> x_at_build_;
-  Vec3 shifts_[27];
 };
 
 template <class Fn> void CellGrid::for_each_adjacent(int c, Fn&& fn) const {

@@ -1,14 +1,18 @@
-// DEM time stepping: insertion, neighbour lists, contact forces, velocity Verlet, MPI exchange.
+// DEM time stepping on a spatial domain decomposition: insertion, migration, ghost exchange,
+// neighbour lists, contact forces, velocity Verlet, load balance.
 #pragma once
 
-#include "dem/contact_memory.hpp"
+#include "dem/contact/contact_types.hpp"
+#include "dem/contact_rows.hpp"
 #include "dem/domain.hpp"
 #include "dem/force_contributor.hpp"
+#include "dem/halo.hpp"
 #include "dem/insertion.hpp"
 #include "dem/materials.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/walls.hpp"
+#include "parallel/block_grid.hpp"
 
 #include <memory>
 #include <mpi.h>
@@ -23,12 +27,27 @@ struct SolverSettings {
   double skin = 0.0;    // neighbour-list skin (m)
   NeighborList::Mode rebuild = NeighborList::Mode::Displacement;
   long rebuild_interval = 100;
+  // Re-partition the blocks when max/mean work per rank exceeds this at a rebuild (0: never).
+  double balance_threshold = 1.2;
+  // At most one re-partition per this many rebuilds (a partition costs a migration).
+  long balance_every = 10;
 };
 
-// Parallel scheme (until the domain decomposition lands): every rank holds every particle
-// ("replicated data"); a particle is owned by rank gid % nranks, which computes its forces
-// and integrates it; owned state is all-gathered once per step. Each pair is evaluated in
-// the same order on every rank, so results do not depend on the rank count.
+// Load-balance bookkeeping, the same on every rank.
+struct BalanceStats {
+  double imbalance = 1.0;   // max/mean work per rank at the last rebuild
+  double last_before = 1.0; // around the last re-partition
+  double last_after = 1.0;
+  long repartitions = 0;
+  std::size_t blocks = 0;
+};
+
+// Parallel scheme: the domain is cut into blocks (parallel::BlockGrid), each owned by one rank
+// (METIS or bisection, weighted by particles and contacts). A rank stores its owned particles
+// in slots [0, owned) and ghost copies of the particles within one block of its blocks in the
+// slots after them (periodic images are ghosts too, also on one rank). Each owner sums the
+// forces of its full neighbour rows in global-id order, so a particle's trajectory does not
+// depend on the rank count. Particles migrate, with their contact history, at rebuilds.
 class Solver {
 public:
   Solver(MPI_Comm comm, Domain domain, MaterialTable materials, std::vector<Wall> walls,
@@ -43,10 +62,12 @@ public:
     return contributors_;
   }
   // Inserts what is due now (done by step() too); call before the first step for t = 0.
+  // Collective. Particles may also be added to `particles` directly: they belong to the rank
+  // that adds them until the next rebuild moves them to their block's owner.
   void insert_due();
-  void step();
+  void step(); // collective
 
-  ParticleStore particles;
+  ParticleStore particles; // owned particles first, then ghosts
   double time = 0.0;
   long steps = 0;
 
@@ -65,25 +86,57 @@ public:
   double max_speed() const;
   // Force exerted BY the particles ON each wall during the last step (summed over ranks).
   std::vector<Vec3> wall_forces() const;
+
+  // The same on every rank: particles in the whole domain, lost through open sides.
+  std::int64_t particle_count() const { return global_count_; }
   long lost() const { return lost_; }
   long neighbor_builds() const { return list_.builds; }
-  std::size_t pair_count() const { return list_.pair_count(); }
-  bool owns(std::size_t i) const { return owner_[i] == rank_; }
-  // Indices of the particles this rank owns (for output).
-  const std::vector<std::int32_t>& owned_indices() const { return owned_[rank_]; }
+  std::size_t owned_count() const { return owned_.size(); }
+  std::size_t ghost_count() const { return n_local_built_ - owned_.size(); }
+  std::size_t pair_entries() const { return list_.entry_count(); } // this rank's rows
+  bool owns(std::size_t i) const { return i < owned_.size(); }
+  // Indices of the particles this rank owns (0 .. owned-1), for output and probes.
+  const std::vector<std::int32_t>& owned_indices() const { return owned_; }
   bool inserting() const;
   const std::vector<Inserter>& inserters() const { return inserters_; }
+  const BalanceStats& balance() const { return balance_; }
+  const parallel::BlockGrid& blocks() const { return blocks_; }
+  const std::vector<int>& block_owner() const { return block_owner_; }
+  // Seconds this rank spent in ghost updates and collective checks since the start, and
+  // the doubles it sent per step to other ranks in ghost updates.
+  double comm_seconds() const { return comm_seconds_; }
+  // Particles this rank sent to other ranks at rebuilds since the start (migration).
+  long migrated() const { return migrated_; }
+  std::size_t halo_words_per_step() const { return halo_.words_sent(); }
+  // Contact history of owned particle i's row (partner gids ascending), e.g. for checkpoints.
+  const NeighborList& neighbor_list() const { return list_; }
+  const std::vector<ContactHistory>& pair_history() const { return pair_history_; }
+  const std::vector<ContactHistory>& wall_history() const { return wall_history_; }
+  // Restart: replaces the particles of this rank (all owned) with their saved histories.
+  void restore(ParticleStore owned, std::vector<ContactHistory> wall_history, ContactRows rows,
+               double t, long step_count, std::int64_t next_gid, long lost);
+  std::int64_t next_gid() const { return next_gid_; }
+  std::vector<Inserter>& inserters() { return inserters_; }
 
 private:
+  // solver_rebuild.cpp
   void rebuild();
-  void sort_by_cell();
+  void save_rows(std::size_t i, std::vector<std::int64_t>& partners,
+                 std::vector<ContactHistory>& row) const;
+  void setup_blocks(double cutoff);
+  void rebalance_if_needed(const std::vector<std::int32_t>& mine, const std::vector<int>& block);
+  void migrate(const std::vector<std::int32_t>& mine, const std::vector<int>& dest);
+  void sort_owned();
+  void make_ghosts();
+  double cutoff() const;
+  bool needs_rebuild();
+
+  // solver.cpp
   void compute_forces();
-  template <bool AllOwned, bool History> void pair_forces();
+  template <bool History> void pair_forces();
   [[noreturn]] void throw_undefined_pair(int a, int b) const;
   void wall_forces_on_owned();
-  void exchange();
-  void update_ownership();
-  void remove_lost();
+  void update_ghosts();
 
   MPI_Comm comm_;
   int rank_ = 0, nranks_ = 1;
@@ -94,19 +147,32 @@ private:
   std::vector<Inserter> inserters_;
   std::vector<std::unique_ptr<ForceContributor>> contributors_;
   NeighborList list_;
-  ContactMemory memory_;
-  std::vector<ContactHistory> wall_history_; // particle-major: i * walls + w
+  std::vector<ContactHistory> pair_history_;  // one per list entry
+  ContactRows saved_rows_;                    // between unpacking and the list rebuild
+  ContactRows pending_rows_;                  // appended (restored) particles' rows
+  std::vector<ContactHistory> pending_walls_; // and their wall histories
+  double cutoff_cache_ = 0.0;
+  bool force_partition_ = false;
+  std::vector<ContactHistory> wall_history_; // owned particle-major: i * walls + w
   bool need_history_ = false;
-  std::vector<int> owner_;
-  std::vector<std::vector<std::int32_t>> owned_; // per rank, ascending indices
-  std::vector<Vec3> wall_force_;                 // this rank's contribution
+  std::vector<std::int32_t> owned_;
+  std::size_t n_local_built_ = 0; // store size (owned + ghosts) at the last rebuild
+  std::vector<Vec3> x_at_build_;
+  parallel::BlockGrid blocks_;
+  bool blocks_ready_ = false;
+  std::vector<int> block_owner_;
+  BalanceStats balance_;
+  long rebuilds_since_balance_ = 0;
+  Halo halo_;
+  std::vector<Vec3> wall_force_; // this rank's contribution
   long steps_since_build_ = 0;
   bool forces_valid_ = false;
   bool store_changed_ = true;
   long lost_ = 0;
+  std::int64_t global_count_ = 0;
   std::int64_t next_gid_ = 0;
-  std::vector<double> send_, recv_;
-  std::vector<int> counts_, displs_;
+  double comm_seconds_ = 0.0;
+  long migrated_ = 0;
 };
 
 } // namespace pstac::dem

@@ -37,6 +37,13 @@ public:
   void add_forces(dem::ParticleStore& p, const std::vector<std::int32_t>& owned,
                   double dt) override;
   void reduce(MPI_Comm comm) override;
+  void take_particle_state(const std::unordered_set<std::int64_t>& leaving,
+                           std::unordered_map<std::int64_t, std::vector<double>>& out) override {
+    history_.take(leaving, out);
+  }
+  void put_particle_state(std::int64_t gid, std::span<const double> words) override {
+    history_.put(gid, words);
+  }
 
   const TriMesh& mesh() const { return current_; } // current pose
   const TriMesh& reference() const { return reference_; }

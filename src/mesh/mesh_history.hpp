@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <span>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace pstac::mesh {
@@ -30,6 +31,11 @@ public:
                std::vector<dem::ContactHistory*>& out);
   void end_step();
   std::size_t size() const { return springs_.size(); }
+  // Migration: removes the springs of the particles in `gids` and returns them as words per
+  // gid; put() takes them back on the receiving rank (step stamps agree on all ranks).
+  void take(const std::unordered_set<std::int64_t>& gids,
+            std::unordered_map<std::int64_t, std::vector<double>>& out);
+  void put(std::int64_t gid, std::span<const double> words);
   void clear();
 
 private:
@@ -47,6 +53,7 @@ private:
       return static_cast<std::size_t>(h ^ (h >> 29));
     }
   };
+  static constexpr std::size_t kSpringWords = 9; // feature (2), stamp, history (6)
   struct Spring {
     dem::ContactHistory h{};
     long stamp = 0;

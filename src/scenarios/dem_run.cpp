@@ -6,6 +6,7 @@
 #include "io/snapshot.hpp"
 #include "io/timeseries_csv.hpp"
 #include "mesh/mesh_setup.hpp"
+#include "parallel/partition.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -94,7 +95,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
     for (mesh::MeshBody* m : meshes) m->reduce(ctx.comm);
     if (!root) return;
     std::vector<double> row = {solver.time,
-                               static_cast<double>(solver.particles.size()),
+                               static_cast<double>(solver.particle_count()),
                                e.translational,
                                e.rotational,
                                vmax,
@@ -128,16 +129,23 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   };
   report_shortfall();
   solver.step(); // the first step builds lists and forces
-  double particle_steps = static_cast<double>(solver.particles.size());
+  double particle_steps = static_cast<double>(solver.particle_count());
   sample();
   snapshot();
+  long repartitions = 0;
   for (long s = 1; s < total_steps; ++s) {
     solver.step();
-    particle_steps += static_cast<double>(solver.particles.size());
+    if (solver.balance().repartitions != repartitions) {
+      repartitions = solver.balance().repartitions;
+      if (root && !ctx.quiet)
+        std::printf("pstac: load balance at step %ld: max/mean work per rank %.3f -> %.3f\n",
+                    solver.steps, solver.balance().last_before, solver.balance().last_after);
+    }
+    particle_steps += static_cast<double>(solver.particle_count());
     if (solver.steps % ts_every == 0) sample();
     if (snap_every > 0 && solver.steps % snap_every == 0) snapshot();
     progress.update(solver.steps, solver.time,
-                    std::to_string(solver.particles.size()) + " particles");
+                    std::to_string(solver.particle_count()) + " particles");
   }
   if (solver.steps % ts_every != 0) sample();
   if (snap_every == 0 || solver.steps % snap_every != 0) snapshot();
@@ -147,7 +155,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
     summary.set("insert." + ins.spec().name + ".shortfall", ins.shortfall());
   }
   progress.finish(solver.steps, solver.time,
-                  std::to_string(solver.particles.size()) + " particles");
+                  std::to_string(solver.particle_count()) + " particles");
 
   DemRunResult res;
   res.wall_seconds = progress.elapsed();
@@ -155,7 +163,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   res.particle_steps_per_second = particle_steps / std::max(res.wall_seconds, 1e-9);
 
   summary.set("scenario", cfg.scenario());
-  summary.set("particles", solver.particles.size());
+  summary.set("particles", solver.particle_count());
   summary.set("lost_particles", solver.lost());
   summary.set("time_step_s", dt);
   summary.set("collision_time_s", setup.collision_time);
@@ -167,6 +175,13 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   int nranks = 1;
   MPI_Comm_size(ctx.comm, &nranks);
   summary.set("ranks", nranks);
+  const dem::BalanceStats& bal = solver.balance();
+  summary.set("decomposition.blocks", bal.blocks);
+  summary.set("decomposition.method", nranks > 1 ? parallel::partition_method() : "none");
+  summary.set("decomposition.imbalance", bal.imbalance);
+  summary.set("decomposition.repartitions", bal.repartitions);
+  summary.set("decomposition.last_imbalance_before", bal.last_before);
+  summary.set("decomposition.last_imbalance_after", bal.last_after);
   const auto e = solver.energies();
   summary.set("final.kinetic_energy_J", e.translational);
   summary.set("final.max_speed_m_per_s", solver.max_speed());

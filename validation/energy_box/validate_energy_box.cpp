@@ -1,6 +1,7 @@
 // Energy conservation of an elastic, frictionless granular gas in a box (see README.md).
 // Runs the real Solver (replicated-data MPI scheme) and sums kinetic plus elastic spring
 // energy from the particle state; prints one PASS/FAIL line per quantity.
+#include "dem/gather.hpp"
 #include "dem/solver.hpp"
 #include "dem/timestep.hpp"
 
@@ -51,15 +52,15 @@ double stiffness(double m_eq, double phi) {
 }
 
 // Elastic energy 1/2 Kn delta^2 summed over every touching pair (all pairs i < j, by brute
-// force with the minimum image) and every particle-wall contact. Every rank holds every
-// particle's position, so each computes the whole sum; no reduction is needed.
+// force with the minimum image) and every particle-wall contact, over the particles of all
+// ranks gathered onto every rank.
 struct Springs {
   double energy = 0.0;
   long contacts = 0;
 };
 
 Springs spring_energy(const Solver& s) {
-  const ParticleStore& p = s.particles;
+  const GatheredParticles p = gather_owned(s, -1);
   const Domain& d = s.domain();
   Springs out;
   const std::size_t n = p.size();
@@ -154,40 +155,33 @@ int run(const Options& opt, int rank) {
   solver.add_inserter(spec);
   solver.insert_due();
 
-  // Random velocities from the global id (the same on every rank), zero mean momentum in x, y.
+  // Random velocities from the global id (the same on every rank, ghosts included), zero mean
+  // momentum in x, y.
   ParticleStore& P = solver.particles;
-  std::vector<double> mom(3, 0.0);
-  double mass = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     std::mt19937_64 rng(7919 * P.gid[i] + 17);
     std::normal_distribution<double> g(0.0, 0.05);
     P.v[i] = {g(rng), g(rng), g(rng)};
-    mom[0] += P.mass[i] * P.v[i].x;
-    mom[1] += P.mass[i] * P.v[i].y;
-    mass += P.mass[i];
   }
+  double mom[3] = {0, 0, 0}, local_mass = 0.0, mass = 0.0;
+  momentum(solver, mom);
+  for (const std::int32_t i : solver.owned_indices()) local_mass += P.mass[i];
+  MPI_Allreduce(&local_mass, &mass, 1, MPI_DOUBLE, MPI_SUM, solver.comm());
   for (std::size_t i = 0; i < P.size(); ++i) {
     P.v[i].x -= mom[0] / mass;
     P.v[i].y -= mom[1] / mass;
   }
-  const long n0 = static_cast<long>(P.size());
+  const long n0 = static_cast<long>(solver.particle_count());
 
   auto total_energy = [&](Springs& sp) {
     const Solver::Energies e = solver.energies();
     sp = spring_energy(solver);
     return e.translational + e.rotational + sp.energy;
   };
-  // At t = 0 the solver has not yet assigned owners (its diagnostics count owned particles,
-  // and ownership is set by the first step), so E(0) and P(0) are summed here from the whole
-  // store, which every rank holds. The packing does not overlap: no spring energy yet.
-  const Springs sp0 = spring_energy(solver);
-  double e0 = sp0.energy, p0[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    e0 += 0.5 * P.mass[i] * norm2(P.v[i]) + 0.5 * P.inertia[i] * norm2(P.w[i]);
-    p0[0] += P.mass[i] * P.v[i].x;
-    p0[1] += P.mass[i] * P.v[i].y;
-    p0[2] += P.mass[i] * norm(P.v[i]);
-  }
+  Springs sp0;
+  const double e0 = total_energy(sp0);
+  double p0[3];
+  momentum(solver, p0);
 
   double worst = 0.0, worst_t = 0.0, max_spring_share = 0.0, p_err = 0.0;
   long max_contacts = 0, samples = 0;
@@ -209,7 +203,7 @@ int run(const Options& opt, int rank) {
   }
   Springs sp_end;
   const double e_end = total_energy(sp_end);
-  const long n_end = static_cast<long>(P.size());
+  const long n_end = static_cast<long>(solver.particle_count());
   const double w_max = max_omega(solver);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

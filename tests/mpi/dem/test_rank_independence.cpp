@@ -2,6 +2,7 @@
 // MPI_COMM_SELF (the serial reference) must give the same particles after 2000 steps.
 #include "dem/contact/hertz_normal.hpp"
 #include "dem/contact/hertz_restitution.hpp"
+#include "dem/gather.hpp"
 #include "dem/solver.hpp"
 #include "dem/timestep.hpp"
 #include "ensure_mpi.hpp"
@@ -149,12 +150,13 @@ struct Comparison {
 Comparison compare(const Solver& par, const Solver& ref) {
   Comparison c;
   std::unordered_map<std::int64_t, std::size_t> at;
-  for (std::size_t i = 0; i < ref.particles.size(); ++i) at[ref.particles.gid[i]] = i;
+  // Owned particles only: ghosts are periodic images or other ranks' particles.
+  for (const std::int32_t i : ref.owned_indices()) at[ref.particles.gid[i]] = i;
   double vmax = 0.0;
-  for (const Vec3& v : ref.particles.v) vmax = std::max(vmax, norm(v));
+  for (const std::int32_t i : ref.owned_indices()) vmax = std::max(vmax, norm(ref.particles.v[i]));
   const double L = norm(ref.domain().length());
   const auto& P = par.particles;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  for (const std::int32_t i : par.owned_indices()) {
     auto it = at.find(P.gid[i]);
     if (it == at.end()) {
       ++c.missing;
@@ -164,21 +166,34 @@ Comparison compare(const Solver& par, const Solver& ref) {
     const Vec3 dx = P.x[i] - ref.particles.x[j];
     c.max_dx = std::max(c.max_dx, norm(dx) / L);
     bool same = dx.x == 0.0 && dx.y == 0.0 && dx.z == 0.0;
-    if (par.owns(i)) {
-      const Vec3 dv = P.v[i] - ref.particles.v[j];
-      const Vec3 dw = P.w[i] - ref.particles.w[j];
-      c.max_dv = std::max(c.max_dv, norm(dv) / vmax);
-      same = same && norm2(dv) == 0.0 && norm2(dw) == 0.0;
-    }
+    const Vec3 dv = P.v[i] - ref.particles.v[j];
+    const Vec3 dw = P.w[i] - ref.particles.w[j];
+    c.max_dv = std::max(c.max_dv, norm(dv) / vmax);
+    same = same && norm2(dv) == 0.0 && norm2(dw) == 0.0;
     c.differ += !same;
   }
   return c;
 }
 
-double total_mass(const ParticleStore& p) {
+// Sum over all ranks of the owned particles' masses, added in gid order (exact comparison).
+double total_mass(const Solver& s) {
+  const GatheredParticles g = gather_owned(s, -1);
+  std::unordered_map<std::int64_t, double> mass;
+  for (const std::int32_t i : s.owned_indices()) mass[s.particles.gid[i]] = s.particles.mass[i];
+  std::vector<double> local(g.size(), 0.0), all(g.size(), 0.0);
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (auto it = mass.find(g.gid[k]); it != mass.end()) local[k] = it->second;
+  MPI_Allreduce(local.data(), all.data(), static_cast<int>(all.size()), MPI_DOUBLE, MPI_SUM,
+                s.comm());
   double m = 0.0;
-  for (double x : p.mass) m += x;
+  for (double x : all) m += x;
   return m;
+}
+
+long summed(const Solver& s, long mine) {
+  long all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, s.comm());
+  return all;
 }
 
 } // namespace
@@ -189,9 +204,9 @@ TEST_CASE("DEM results do not depend on the rank count", "[mpi][dem][rank]") {
     INFO(name(c) << " on " << world_size() << " ranks");
     auto ref = build(MPI_COMM_SELF, c);
     auto par = build(MPI_COMM_WORLD, c);
-    const std::size_t start_count = ref->particles.size();
-    REQUIRE(start_count == 300u);
-    REQUIRE(par->particles.size() == start_count);
+    const std::int64_t start_count = ref->particle_count();
+    REQUIRE(start_count == 300);
+    REQUIRE(par->particle_count() == start_count);
     for (int k = 0; k < steps; ++k) {
       ref->step();
       par->step();
@@ -200,25 +215,32 @@ TEST_CASE("DEM results do not depend on the rank count", "[mpi][dem][rank]") {
     // The case does what it should: pours, loses particles through the top, rotates.
     CHECK(ref->lost() > 0);
     CHECK_FALSE(ref->inserting());
-    CHECK(ref->pair_count() > 200u);
+    CHECK(ref->pair_entries() > 400u);
+    CHECK(ref->ghost_count() > 0u); // periodic images along x
     double wmax = 0.0;
-    for (const Vec3& w : ref->particles.w) wmax = std::max(wmax, norm(w));
+    for (const std::int32_t i : ref->owned_indices())
+      wmax = std::max(wmax, norm(ref->particles.w[i]));
     CHECK(wmax > 0.0);
 
     // Same particles: count, losses, ids and total mass exactly.
-    CHECK(par->particles.size() == ref->particles.size());
-    CHECK(ref->particles.size() == 360u - static_cast<std::size_t>(ref->lost()));
+    CHECK(par->particle_count() == ref->particle_count());
+    CHECK(ref->particle_count() == 360 - ref->lost());
+    CHECK(static_cast<std::int64_t>(ref->owned_count()) == ref->particle_count());
     CHECK(par->lost() == ref->lost());
     CHECK(par->neighbor_builds() == ref->neighbor_builds());
-    CHECK(par->pair_count() == ref->pair_count());
-    CHECK(total_mass(par->particles) == total_mass(ref->particles));
-    long owned = static_cast<long>(par->owned_indices().size()), all_owned = 0;
-    MPI_Allreduce(&owned, &all_owned, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
-    CHECK(all_owned == static_cast<long>(ref->particles.size()));
+    CHECK(summed(*par, static_cast<long>(par->pair_entries())) ==
+          static_cast<long>(ref->pair_entries()));
+    CHECK(total_mass(*par) == total_mass(*ref));
+    CHECK(summed(*par, static_cast<long>(par->owned_count())) == ref->particle_count());
+    if (world_size() > 1) {
+      // The case crosses ranks: ghosts exist and particles moved between owners.
+      CHECK(summed(*par, static_cast<long>(par->ghost_count())) > 0);
+      CHECK(summed(*par, par->migrated()) > 0);
+    }
 
-    // Same state: positions of every particle (each rank holds all), velocities of owned ones.
+    // Same state: position, velocity and spin of every particle, wherever it is owned.
     const Comparison cmp = compare(*par, *ref);
-    CHECK(cmp.missing == 0);
+    CHECK(summed(*par, cmp.missing) == 0);
     CHECK(cmp.max_dx <= 1e-9);
     CHECK(cmp.max_dv <= 1e-9);
     long differ = 0;
@@ -228,8 +250,8 @@ TEST_CASE("DEM results do not depend on the rank count", "[mpi][dem][rank]") {
     if (world_rank() == 0)
       std::printf("rank independence, %s, %d ranks: %zu particles, %ld lost, %ld neighbour "
                   "builds; max |dx|/L = %.3g; %s\n",
-                  name(c), world_size(), ref->particles.size(), ref->lost(), ref->neighbor_builds(),
-                  max_dx,
+                  name(c), world_size(), static_cast<std::size_t>(ref->particle_count()),
+                  ref->lost(), ref->neighbor_builds(), max_dx,
                   differ == 0 ? "bitwise identical"
                               : (std::to_string(differ) + " particles differ in bits").c_str());
 

@@ -351,7 +351,8 @@ TEST_CASE("periodic x: a particle crossing x_hi reappears at x_lo", "[dem][solve
   }
   CHECK(wrapped);
   CHECK(solver.lost() == 0);
-  CHECK(solver.particles.size() == 1u);
+  CHECK(solver.particle_count() == 1);
+  CHECK(solver.owned_count() == 1u);
 }
 
 TEST_CASE("periodic x: spheres touching across the boundary repel", "[dem][solver]") {
