@@ -41,6 +41,12 @@ public:
     (void)gid;
     (void)words;
   }
+  // Restart: puts the body where it is at time t. Throws InputError when its state is not a
+  // function of time (a force-controlled motion) and so cannot be restored.
+  virtual void restart_at(double t, double dt) {
+    (void)t;
+    (void)dt;
+  }
 };
 
 } // namespace pstac::dem

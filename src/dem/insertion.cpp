@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <unordered_map>
 #include <vector>
 
@@ -67,6 +68,22 @@ private:
 
 Inserter::Inserter(InsertSpec spec)
     : spec_(std::move(spec)), rng_(spec_.seed), next_batch_(spec_.start) {}
+
+Inserter::State Inserter::state() const {
+  std::ostringstream rng;
+  rng << rng_;
+  return {inserted_, shortfall_, requested_, done_, next_batch_, rng.str()};
+}
+
+void Inserter::set_state(const State& s) {
+  inserted_ = s.inserted;
+  shortfall_ = s.shortfall;
+  requested_ = s.requested;
+  done_ = s.done;
+  next_batch_ = s.next_batch;
+  std::istringstream rng(s.rng);
+  rng >> rng_;
+}
 
 bool Inserter::due(double t) const {
   if (done_ || t + 1e-15 < spec_.start) return false;

@@ -51,6 +51,16 @@ public:
   long requested() const { return requested_; }
   const InsertSpec& spec() const { return spec_; }
 
+  // Progress for checkpoints: counters, whether done, next pour time and the random stream.
+  struct State {
+    long inserted = 0, shortfall = 0, requested = 0;
+    bool done = false;
+    double next_batch = 0.0;
+    std::string rng; // std::mt19937_64 written with operator<<
+  };
+  State state() const;
+  void set_state(const State& s);
+
 private:
   std::size_t fill_lattice(ParticleStore& p, std::int64_t& next_gid);
   std::size_t place_random(long wanted, ParticleStore& p, std::int64_t& next_gid);

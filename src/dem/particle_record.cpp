@@ -6,9 +6,27 @@ void pack_state(const ParticleStore& p, std::size_t i, const Vec3& shift,
                 std::vector<double>& out) {
   const Vec3 x = p.x[i] + shift;
   // gids stay below 2^53, so doubles carry them (and materials, flags) exactly.
-  out.insert(out.end(), {static_cast<double>(p.gid[i]), x.x, x.y, x.z, p.v[i].x, p.v[i].y, p.v[i].z,
-                         p.w[i].x, p.w[i].y, p.w[i].z, p.radius[i], p.mass[i], p.inertia[i],
-                         static_cast<double>(p.material[i]), static_cast<double>(p.flags[i])});
+  out.insert(out.end(), {static_cast<double>(p.gid[i]),
+                         x.x,
+                         x.y,
+                         x.z,
+                         p.v[i].x,
+                         p.v[i].y,
+                         p.v[i].z,
+                         p.w[i].x,
+                         p.w[i].y,
+                         p.w[i].z,
+                         p.f[i].x,
+                         p.f[i].y,
+                         p.f[i].z,
+                         p.t[i].x,
+                         p.t[i].y,
+                         p.t[i].z,
+                         p.radius[i],
+                         p.mass[i],
+                         p.inertia[i],
+                         static_cast<double>(p.material[i]),
+                         static_cast<double>(p.flags[i])});
 }
 
 std::size_t unpack_state(const double* in, ParticleStore& p) {
@@ -18,13 +36,13 @@ std::size_t unpack_state(const double* in, ParticleStore& p) {
   p.x[i] = {in[1], in[2], in[3]};
   p.v[i] = {in[4], in[5], in[6]};
   p.w[i] = {in[7], in[8], in[9]};
-  p.f[i] = {};
-  p.t[i] = {};
-  p.radius[i] = in[10];
-  p.mass[i] = in[11];
-  p.inertia[i] = in[12];
-  p.material[i] = static_cast<std::int32_t>(in[13]);
-  p.flags[i] = static_cast<std::uint32_t>(in[14]);
+  p.f[i] = {in[10], in[11], in[12]};
+  p.t[i] = {in[13], in[14], in[15]};
+  p.radius[i] = in[16];
+  p.mass[i] = in[17];
+  p.inertia[i] = in[18];
+  p.material[i] = static_cast<std::int32_t>(in[19]);
+  p.flags[i] = static_cast<std::uint32_t>(in[20]);
   return kStateWords;
 }
 

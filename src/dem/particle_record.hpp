@@ -12,7 +12,10 @@
 
 namespace pstac::dem {
 
-constexpr int kStateWords = 15; // gid, x, v, w, radius, mass, inertia, material, flags
+// gid, x, v, w, force, torque, radius, mass, inertia, material, flags. The force and torque
+// are those of the last evaluation: a restart continues with them instead of re-evaluating
+// at the full-step velocity, which would change the next half-kick.
+constexpr int kStateWords = 21;
 constexpr int kHistoryWords = 6;
 static_assert(sizeof(ContactHistory) == kHistoryWords * sizeof(double));
 

@@ -326,8 +326,9 @@ void Solver::restore(ParticleStore owned, std::vector<ContactHistory> wall_histo
   next_gid_ = next_gid;
   lost_ = lost;
   store_changed_ = true;
-  forces_valid_ = false;
   rebuild();
+  // The checkpoint carries the forces of the step it was written at: keep them.
+  forces_valid_ = true;
 }
 
 } // namespace pstac::dem

@@ -44,6 +44,17 @@ void MeshBody::advance(double t, double dt) {
   if (motion_->moves()) repose();
 }
 
+void MeshBody::restart_at(double t, double dt) {
+  if (motion_->needs_load())
+    throw InputError("mesh '" + name_ +
+                     "': a restart cannot restore its force-controlled "
+                     "motion (its state is not a function of time); run it from the start");
+  // Prescribed motions are functions of time: one advance puts the body at t.
+  motion_->advance(t, dt, Vec3{});
+  repose();
+  search_.invalidate();
+}
+
 void MeshBody::on_rebuild(const dem::ParticleStore& /*p*/) {
   // Indices changed (re-sorted, inserted, removed): the lists are rebuilt at the next
   // add_forces(), which is when the owned set is known. Springs are keyed by gid and stay.

@@ -44,6 +44,7 @@ public:
   void put_particle_state(std::int64_t gid, std::span<const double> words) override {
     history_.put(gid, words);
   }
+  void restart_at(double t, double dt) override;
 
   const TriMesh& mesh() const { return current_; } // current pose
   const TriMesh& reference() const { return reference_; }

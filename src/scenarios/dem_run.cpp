@@ -2,6 +2,7 @@
 
 #include "core/progress.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/provenance.hpp"
 #include "io/snapshot.hpp"
 #include "io/timeseries_csv.hpp"
@@ -116,8 +117,21 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                            solver.time);
   };
 
+  const std::string restart = cfg.string("restart", "from");
+  if (!restart.empty()) {
+    io::read_checkpoint(solver, restart);
+    if (root && !ctx.quiet)
+      std::printf("pstac: restarted from %s at t = %.6g s (step %ld), %lld particles\n",
+                  restart.c_str(), solver.time, solver.steps,
+                  static_cast<long long>(solver.particle_count()));
+  }
+  const double ck_interval = cfg.real("output", "checkpoint_interval");
+  const long ck_every =
+      ck_interval > 0.0 ? std::max(1L, static_cast<long>(std::llround(ck_interval / dt))) : 0;
+  const std::filesystem::path checkpoint = dir.root() / "checkpoint.h5";
+
   Progress progress(root && !ctx.quiet, duration, cfg.real("output", "progress_interval"));
-  solver.insert_due();
+  if (restart.empty()) solver.insert_due();
   // Lattice and random fills happen at their start time; say when one fell short.
   auto report_shortfall = [&] {
     for (const auto& ins : solver.inserters())
@@ -133,8 +147,9 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   sample();
   snapshot();
   long repartitions = 0;
-  for (long s = 1; s < total_steps; ++s) {
+  for (long s = solver.steps; s < total_steps; ++s) {
     solver.step();
+    if (ck_every > 0 && solver.steps % ck_every == 0) io::write_checkpoint(solver, checkpoint);
     if (solver.balance().repartitions != repartitions) {
       repartitions = solver.balance().repartitions;
       if (root && !ctx.quiet)
@@ -150,6 +165,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   if (solver.steps % ts_every != 0) sample();
   if (snap_every == 0 || solver.steps % snap_every != 0) snapshot();
   if (root) series->close();
+  io::write_checkpoint(solver, checkpoint);
   for (const auto& ins : solver.inserters()) {
     summary.set("insert." + ins.spec().name + ".inserted", ins.inserted());
     summary.set("insert." + ins.spec().name + ".shortfall", ins.shortfall());
@@ -182,6 +198,20 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   summary.set("decomposition.repartitions", bal.repartitions);
   summary.set("decomposition.last_imbalance_before", bal.last_before);
   summary.set("decomposition.last_imbalance_after", bal.last_after);
+  // Communication: the slowest rank's time in ghost updates and collectives, ghost volume.
+  const double comm_here = solver.comm_seconds();
+  double comm_max = 0.0;
+  MPI_Allreduce(&comm_here, &comm_max, 1, MPI_DOUBLE, MPI_MAX, ctx.comm);
+  long halo_here = static_cast<long>(solver.halo_words_per_step()), halo_all = 0;
+  long ghosts_here = static_cast<long>(solver.ghost_count()), ghosts_all = 0;
+  long moved_here = solver.migrated(), moved_all = 0;
+  MPI_Allreduce(&halo_here, &halo_all, 1, MPI_LONG, MPI_SUM, ctx.comm);
+  MPI_Allreduce(&ghosts_here, &ghosts_all, 1, MPI_LONG, MPI_SUM, ctx.comm);
+  MPI_Allreduce(&moved_here, &moved_all, 1, MPI_LONG, MPI_SUM, ctx.comm);
+  summary.set("decomposition.comm_seconds_max_rank", comm_max);
+  summary.set("decomposition.halo_doubles_per_step", halo_all);
+  summary.set("decomposition.ghosts", ghosts_all);
+  summary.set("decomposition.migrated_particles", moved_all);
   const auto e = solver.energies();
   summary.set("final.kinetic_energy_J", e.translational);
   summary.set("final.max_speed_m_per_s", solver.max_speed());

@@ -138,6 +138,29 @@ void add_dem_schema(config::Schema& schema) {
           "Simulated time between time-series rows (0: 200 rows per run).", 0.0),
       key("progress_interval", Type::Real, Dim::Time, "5s",
           "Wall-clock time between progress lines.", 0.0),
+      key("checkpoint_interval", Type::Real, Dim::Time, "0",
+          "Simulated time between checkpoints (checkpoint.h5, replaced each time; 0: one at "
+          "the end only). Restart from one with [restart] from.",
+          0.0),
+  };
+
+  auto& par = schema.section("parallel");
+  par.help = "Domain decomposition over MPI ranks (see docs/parallel.md).";
+  par.keys = {
+      key("balance_threshold", Type::Real, Dim::None, "1.2",
+          "Re-partition the blocks when the busiest rank has this many times the mean work "
+          "(0: never re-partition).",
+          0.0, 1e9),
+      key("balance_every", Type::Integer, Dim::None, "10",
+          "At most one re-partition per this many neighbour-list rebuilds.", 1, 1e9),
+  };
+
+  auto& rs = schema.section("restart");
+  rs.help = "Continue a run from a checkpoint written by the same configuration.";
+  rs.keys = {
+      key("from", Type::String, Dim::None, "",
+          "checkpoint.h5 to continue from (empty: start at t = 0). [simulation] duration is "
+          "the total simulated time, counted from the original start; any rank count."),
   };
 }
 
@@ -316,6 +339,8 @@ DemSetup build_dem(const config::Config& cfg, MPI_Comm comm) {
                    ? dem::NeighborList::Mode::Interval
                    : dem::NeighborList::Mode::Displacement;
   st.rebuild_interval = cfg.integer("simulation", "neighbor_interval");
+  st.balance_threshold = cfg.real("parallel", "balance_threshold");
+  st.balance_every = cfg.integer("parallel", "balance_every");
 
   out.solver =
       std::make_unique<dem::Solver>(comm, build_domain(cfg), std::move(mats), std::move(walls), st);
