@@ -22,6 +22,18 @@ if(TARGET pstac)
   set_tests_properties("cli/pile_run_directory" PROPERTIES LABELS unit TIMEOUT 400
                        SKIP_RETURN_CODE 77
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # Moving meshes on 1, 2 and 4 ranks: the same particles and mesh force history.
+  add_test(NAME "cli/mesh_rank_independence"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mesh_rank_independence.sh
+                   $<TARGET_FILE:pstac> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mesh_ranks)
+  set_tests_properties("cli/mesh_rank_independence" PROPERTIES LABELS mpi TIMEOUT 600
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # A pile on one side of the domain: re-partitioning brings the work imbalance down.
+  add_test(NAME "cli/load_balance"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_load_balance.sh
+                   $<TARGET_FILE:pstac> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/load_balance)
+  set_tests_properties("cli/load_balance" PROPERTIES LABELS mpi TIMEOUT 800
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
   # docs/config-reference.md is generated from the schemas and must be kept current.
   add_test(NAME "cli/config_reference_current"
            COMMAND bash -c "$<TARGET_FILE:pstac> --write-config-reference ref.md && diff -u ${PROJECT_SOURCE_DIR}/docs/config-reference.md ref.md"
