@@ -1,5 +1,6 @@
 #include "scenarios/dem_run.hpp"
 
+#include "core/error.hpp"
 #include "core/progress.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
@@ -48,6 +49,22 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
   const bool root = rank == 0;
+
+  // A restart is checked before anything is written: it must not overwrite its own source.
+  const std::string restart = cfg.string("restart", "from");
+  if (!restart.empty()) {
+    const auto& where = cfg.value("restart", "from").where;
+    const std::string at = (where.file.empty() ? cfg.source_file() : where.file) +
+                           (where.line > 0 ? ":" + std::to_string(where.line) : "") +
+                           ": [restart] from = " + restart;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(restart, ec))
+      throw CollectiveInputError(at + ": no such file");
+    if (std::filesystem::equivalent(std::filesystem::path(restart).parent_path(), dir.root(), ec))
+      throw CollectiveInputError(
+          at + " is in the run directory [output] dir = " + dir.root().string() +
+          ", which the restarted run would overwrite: give another [output] dir");
+  }
 
   if (root) {
     io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
@@ -117,7 +134,6 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                            solver.time);
   };
 
-  const std::string restart = cfg.string("restart", "from");
   if (!restart.empty()) {
     io::read_checkpoint(solver, restart);
     if (root && !ctx.quiet)
