@@ -24,25 +24,31 @@ void Halo::add(int rank, std::int32_t i, const Vec3& shift) {
   to_[rank].shift.push_back(shift);
 }
 
-void Halo::create_ghosts(MPI_Comm comm, ParticleStore& p) {
+void Halo::create_ghosts(MPI_Comm comm, ParticleStore& p, std::vector<Vec3>& image) {
+  constexpr int kGhostWords = kStateWords + 3; // state, then the image shift
   const int nranks = static_cast<int>(to_.size());
   std::vector<std::vector<double>> out(nranks);
   for (int r = 0; r < nranks; ++r) {
     if (r == rank_) continue;
-    out[r].reserve(to_[r].index.size() * kStateWords);
-    for (std::size_t k = 0; k < to_[r].index.size(); ++k)
-      pack_state(p, to_[r].index[k], to_[r].shift[k], out[r]);
+    out[r].reserve(to_[r].index.size() * kGhostWords);
+    for (std::size_t k = 0; k < to_[r].index.size(); ++k) {
+      pack_state(p, to_[r].index[k], {}, out[r]);
+      const Vec3& s = to_[r].shift[k];
+      out[r].insert(out[r].end(), {s.x, s.y, s.z});
+    }
   }
   const parallel::Received in = parallel::exchange_all(comm, out);
 
   const std::size_t first = p.size();
+  image.assign(first, Vec3{});
   self_first_ = first;
   const Target& self = to_[rank_];
   std::vector<double> rec;
   for (std::size_t k = 0; k < self.index.size(); ++k) {
     rec.clear();
-    pack_state(p, self.index[k], self.shift[k], rec);
+    pack_state(p, self.index[k], {}, rec);
     unpack_state(rec.data(), p);
+    image.push_back(self.shift[k]);
   }
   send_.clear();
   recv_.clear();
@@ -54,22 +60,25 @@ void Halo::create_ghosts(MPI_Comm comm, ParticleStore& p) {
     if (in.counts[r] == 0) continue;
     peers_in_.push_back(r);
     in_first_.push_back(p.size());
-    recv_.emplace_back(static_cast<std::size_t>(in.counts[r]) / kStateWords * kUpdateWords);
-    for (int q = in.offsets[r]; q < in.offsets[r] + in.counts[r]; q += kStateWords)
-      unpack_state(in.data.data() + q, p);
+    recv_.emplace_back(static_cast<std::size_t>(in.counts[r]) / kGhostWords * kUpdateWords);
+    for (int q = in.offsets[r]; q < in.offsets[r] + in.counts[r]; q += kGhostWords) {
+      const double* rec_in = in.data.data() + q;
+      unpack_state(rec_in, p);
+      image.push_back({rec_in[kStateWords], rec_in[kStateWords + 1], rec_in[kStateWords + 2]});
+    }
   }
   for (std::size_t g = first; g < p.size(); ++g) p.flags[g] |= kGhost;
   ghosts_ = p.size() - first;
 }
 
 void Halo::update(MPI_Comm comm, ParticleStore& p) {
-  // The ghost of x is x + shift with one addition on the sending side, whether the ghost is
-  // on another rank or an image on this one: the same bits for every rank count.
+  // Ghosts hold their owner's position bits (the image shift is kept apart), so a pair's
+  // separation is formed the same way on every rank count.
   const Target& self = to_[rank_];
   for (std::size_t k = 0; k < self.index.size(); ++k) {
     const std::int32_t i = self.index[k];
     const std::size_t g = self_first_ + k;
-    p.x[g] = p.x[i] + self.shift[k];
+    p.x[g] = p.x[i];
     p.v[g] = p.v[i];
     p.w[g] = p.w[i];
   }
@@ -79,7 +88,7 @@ void Halo::update(MPI_Comm comm, ParticleStore& p) {
     double* b = send_[k].data();
     for (std::size_t m = 0; m < t.index.size(); ++m) {
       const std::int32_t i = t.index[m];
-      const Vec3 x = p.x[i] + t.shift[m];
+      const Vec3& x = p.x[i];
       const double vals[kUpdateWords] = {x.x,      x.y,      x.z,      p.v[i].x, p.v[i].y,
                                          p.v[i].z, p.w[i].x, p.w[i].y, p.w[i].z};
       for (int c = 0; c < kUpdateWords; ++c) *b++ = vals[c];

@@ -16,9 +16,12 @@ public:
   // Owned particle i is needed by `rank` at position x + shift (rank may be this rank).
   void add(int rank, std::int32_t i, const Vec3& shift);
   // Sends the ghosts' full state and appends them to p: own periodic images first, then the
-  // ghosts from each rank in ascending rank order. Collective over comm.
-  void create_ghosts(MPI_Comm comm, ParticleStore& p);
-  // Forwards position (+ shift), velocity and angular velocity of every ghost from its owner.
+  // ghosts from each rank in ascending rank order. A ghost keeps its owner's position bits
+  // in p.x; its periodic image shift goes to image[slot] (image is resized to p.size(),
+  // zero for owned particles), so that every rank can form the same x_i - x_j.
+  // Collective over comm.
+  void create_ghosts(MPI_Comm comm, ParticleStore& p, std::vector<Vec3>& image);
+  // Forwards position, velocity and angular velocity of every ghost from its owner.
   // Point-to-point with the peers found by create_ghosts().
   void update(MPI_Comm comm, ParticleStore& p);
   // Doubles this rank sends to other ranks in one update().

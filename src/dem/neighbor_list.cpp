@@ -47,43 +47,49 @@ void CellGrid::bin(const std::vector<Vec3>& x) {
   for (std::size_t i = 0; i < n; ++i) order_[fill[cell_[i]]++] = static_cast<std::int32_t>(i);
 }
 
-void NeighborList::build(const ParticleStore& p, std::size_t owned) {
+void NeighborList::build(const ParticleStore& p, std::size_t owned,
+                         const std::vector<Vec3>& image) {
   const std::size_t n = p.size();
   offsets.assign(owned + 1, 0);
   neighbors.clear(); // keeps its capacity between builds
+  reverse.clear();
   ++builds;
   if (n == 0) return;
+  xs_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) xs_[i] = image.empty() ? p.x[i] : p.x[i] + image[i];
   // The grid covers the local particles (owned and ghosts) only: ghosts already sit at their
   // periodic images, so it is never periodic itself.
   double rmax = 0.0;
   Domain box;
-  box.lo = box.hi = p.x[0];
+  box.lo = box.hi = xs_[0];
   for (std::size_t i = 0; i < n; ++i) {
     rmax = std::max(rmax, p.radius[i]);
-    box.lo = {std::min(box.lo.x, p.x[i].x), std::min(box.lo.y, p.x[i].y),
-              std::min(box.lo.z, p.x[i].z)};
-    box.hi = {std::max(box.hi.x, p.x[i].x), std::max(box.hi.y, p.x[i].y),
-              std::max(box.hi.z, p.x[i].z)};
+    box.lo = {std::min(box.lo.x, xs_[i].x), std::min(box.lo.y, xs_[i].y),
+              std::min(box.lo.z, xs_[i].z)};
+    box.hi = {std::max(box.hi.x, xs_[i].x), std::max(box.hi.y, xs_[i].y),
+              std::max(box.hi.z, xs_[i].z)};
   }
   const double cell = std::max(2.0 * rmax + skin, 1e-12);
   box.lo = box.lo - Vec3{cell, cell, cell};
   box.hi = box.hi + Vec3{cell, cell, cell};
   grid_.setup(box, cell);
-  grid_.bin(p.x);
+  grid_.bin(xs_);
 
   const auto& start = grid_.start();
   const auto& order = grid_.order();
   const auto& cellix = grid_.cell_index();
   for (std::size_t i = 0; i < owned; ++i) {
     offsets[i] = static_cast<std::int32_t>(neighbors.size());
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i] + skin;
+    const Vec3 xi = xs_[i];
+    const double ri = p.radius[i];
     grid_.for_each_adjacent(cellix[i], [&](int c) {
       for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
         const std::int32_t j = order[k];
         if (j == static_cast<std::int32_t>(i)) continue;
-        const double cut = ri + p.radius[j];
-        if (norm2(xi - p.x[j]) >= cut * cut) continue;
+        // (r_i + r_j) + skin: the same bits from either side, so (i, j) and (j, i) are
+        // listed together and every owned pair has its reverse entry.
+        const double cut = (ri + p.radius[j]) + skin;
+        if (norm2(xi - xs_[j]) >= cut * cut) continue;
         neighbors.push_back(j);
       }
     });
@@ -91,6 +97,18 @@ void NeighborList::build(const ParticleStore& p, std::size_t owned) {
               [&](std::int32_t a, std::int32_t b) { return p.gid[a] < p.gid[b]; });
   }
   offsets[owned] = static_cast<std::int32_t>(neighbors.size());
+  // Rows ascend by gid: find each owned partner's entry for us by binary search.
+  reverse.assign(neighbors.size(), -1);
+  for (std::size_t i = 0; i < owned; ++i)
+    for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const std::int32_t j = neighbors[k];
+      if (static_cast<std::size_t>(j) >= owned) continue;
+      const auto first = neighbors.begin() + offsets[j], last = neighbors.begin() + offsets[j + 1];
+      const auto it = std::lower_bound(
+          first, last, p.gid[i], [&](std::int32_t a, std::int64_t g) { return p.gid[a] < g; });
+      if (it != last && *it == static_cast<std::int32_t>(i))
+        reverse[k] = static_cast<std::int32_t>(it - neighbors.begin());
+    }
 }
 
 } // namespace pstac::dem

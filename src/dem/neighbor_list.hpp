@@ -33,9 +33,8 @@ private:
 
 // Full Verlet list for the owned particles of a rank: row i (i < owned) lists every local
 // particle j (owned or ghost, j != i) with |x_i - x_j| < r_i + r_j + skin, ordered by global
-// id. Each owner sums the forces of its own rows in that order, so a particle's force does not
-// depend on how the particles are spread over ranks or stored. Periodic images are ghosts
-// (positions already shifted), so rows need no image codes.
+// id. Positions are x + image (ghosts keep their owner's bits in x and their periodic shift
+// in image), so rows need no image codes and the grid is never periodic.
 class NeighborList {
 public:
   // Rebuild when any particle moved more than half the skin since the last build
@@ -46,12 +45,15 @@ public:
   Mode mode = Mode::Displacement;
   long interval = 100;
 
-  // Rows for particles [0, owned) of p, candidates among all of p.
-  void build(const ParticleStore& p, std::size_t owned);
+  // Rows for particles [0, owned) of p, candidates among all of p. `image` has one shift
+  // per particle of p (empty: none).
+  void build(const ParticleStore& p, std::size_t owned, const std::vector<Vec3>& image = {});
 
   // CSR layout: neighbours of i are neighbors[offsets[i] .. offsets[i+1]).
   std::vector<std::int32_t> offsets;
   std::vector<std::int32_t> neighbors;
+  // For entry k = (i, j) with j owned: the entry (j, i) of row j; -1 when j is a ghost.
+  std::vector<std::int32_t> reverse;
   long builds = 0;
 
   std::size_t entry_count() const { return neighbors.size(); }
@@ -59,6 +61,7 @@ public:
 
 private:
   CellGrid grid_;
+  std::vector<Vec3> xs_;
 };
 
 template <class Fn> void CellGrid::for_each_adjacent(int c, Fn&& fn) const {

@@ -28,37 +28,79 @@ void Solver::compute_forces() {
 }
 
 template <bool History> void Solver::pair_forces() {
+  // Pass 1 evaluates each touching pair once, seen from its particle with the lower global
+  // id, and writes what each side receives into that side's row entry. A pair with a ghost
+  // is evaluated on both ranks, by the same formula on the same bits: the separation is
+  // (x_lo - x_hi) + (image_lo - image_hi) with every position its owner's bits. Pass 2 sums
+  // each row in global-id order. So a particle's force does not depend on the rank count,
+  // and a pair of owned particles costs one contact evaluation, not two.
   auto& P = particles;
   const int nm = materials_.count();
   const double dt = settings_.dt;
-  ContactHistory scratch;
   const std::size_t n = owned_.size();
+  const auto& nb = list_.neighbors;
+  const auto& rev = list_.reverse;
+  entry_force_.resize(nb.size());
+  entry_torque_.resize(nb.size());
+  // Only touching entries are written; the flags (one byte each) tell pass 2 which.
+  touching_.assign(nb.size(), 0);
+  ContactHistory scratch;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool fixed_i = P.flags[i] & kFixed;
-    const Vec3 xi = P.x[i];
-    const double ri = P.radius[i];
-    // Full rows, summed in the list's global-id order: the same sum on any rank count.
-    Vec3 fi = P.f[i], ti = P.t[i];
     for (std::int32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
-      const std::int32_t j = list_.neighbors[k];
-      const Vec3 dx = xi - P.x[j];
-      const double rs = ri + P.radius[j];
+      const std::int32_t j = nb[k];
+      const bool i_low = P.gid[i] < P.gid[j];
+      const bool j_owned = static_cast<std::size_t>(j) < n;
+      if (!i_low && j_owned && rev[k] >= 0) continue; // j's row evaluates it
+      const std::size_t lo = i_low ? i : j, hi = i_low ? j : i;
+      const std::int32_t k_hi = i_low ? rev[k] : -1; // hi's entry when hi is owned here
+      const Vec3 dx = (P.x[lo] - P.x[hi]) + (image_[lo] - image_[hi]);
+      const double rs = P.radius[lo] + P.radius[hi];
       const double d2 = norm2(dx);
-      if (d2 >= rs * rs) {
-        if constexpr (History) pair_history_[k] = {};
+      const bool fixed = (P.flags[lo] & kFixed) && (P.flags[hi] & kFixed);
+      if (d2 >= rs * rs || fixed) {
+        if constexpr (History) {
+          if (d2 >= rs * rs) {
+            pair_history_[k] = {};
+            if (k_hi >= 0) pair_history_[k_hi] = {};
+          }
+        }
         continue;
       }
-      if (fixed_i && (P.flags[j] & kFixed)) continue;
-      const PairParams& pp = materials_.pairs[P.material[i] * nm + P.material[j]];
-      if (!pp.defined) throw_undefined_pair(P.material[i], P.material[j]);
+      const PairParams& pp = materials_.pairs[P.material[lo] * nm + P.material[hi]];
+      if (!pp.defined) throw_undefined_pair(P.material[lo], P.material[hi]);
       const double dist = std::sqrt(d2);
-      const ContactInput c = sphere_sphere_contact(dx, dist, ri, P.radius[j], P.mass[i], P.mass[j],
-                                                   P.v[i], P.v[j], P.w[i], P.w[j], dt);
+      const ContactInput c =
+          sphere_sphere_contact(dx, dist, P.radius[lo], P.radius[hi], P.mass[lo], P.mass[hi],
+                                P.v[lo], P.v[hi], P.w[lo], P.w[hi], dt);
       // Without history laws the per-pair state is never read: use a scratch copy.
       ContactHistory& h = History ? pair_history_[k] : (scratch = {});
       const ContactOutput out = contact_force(pp, c, h);
-      fi += out.force;
-      ti += out.torque_t + out.torque_r;
+      const double a_lo = P.radius[lo] - 0.5 * c.overlap;
+      const double a_hi = P.radius[hi] - 0.5 * c.overlap;
+      const Vec3 f_hi = -out.force;
+      const Vec3 t_hi = out.torque_t * (a_hi / a_lo) - out.torque_r;
+      touching_[k] = 1;
+      if (i_low) {
+        entry_force_[k] = out.force;
+        entry_torque_[k] = out.torque_t + out.torque_r;
+        if (k_hi >= 0) {
+          touching_[k_hi] = 1;
+          entry_force_[k_hi] = f_hi;
+          entry_torque_[k_hi] = t_hi;
+          if constexpr (History) pair_history_[k_hi] = h; // both rows carry the spring
+        }
+      } else {
+        entry_force_[k] = f_hi;
+        entry_torque_[k] = t_hi;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 fi = P.f[i], ti = P.t[i];
+    for (std::int32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
+      if (!touching_[k]) continue;
+      fi += entry_force_[k];
+      ti += entry_torque_[k];
     }
     P.f[i] = fi;
     P.t[i] = ti;

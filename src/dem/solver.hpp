@@ -147,9 +147,12 @@ private:
   std::vector<Inserter> inserters_;
   std::vector<std::unique_ptr<ForceContributor>> contributors_;
   NeighborList list_;
-  std::vector<ContactHistory> pair_history_;  // one per list entry
-  ContactRows saved_rows_;                    // between unpacking and the list rebuild
-  ContactRows pending_rows_;                  // appended (restored) particles' rows
+  std::vector<ContactHistory> pair_history_;     // one per list entry
+  std::vector<Vec3> entry_force_, entry_torque_; // what each row entry gives its particle
+  std::vector<std::uint8_t> touching_;           // whether that entry is a contact now
+  std::vector<Vec3> image_;  // periodic shift of each local particle (ghost images; 0 if owned)
+  ContactRows saved_rows_;   // between unpacking and the list rebuild
+  ContactRows pending_rows_; // appended (restored) particles' rows
   std::vector<ContactHistory> pending_walls_; // and their wall histories
   double cutoff_cache_ = 0.0;
   bool force_partition_ = false;

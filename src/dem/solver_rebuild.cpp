@@ -134,7 +134,7 @@ void Solver::rebuild() {
   sort_owned();
   make_ghosts();
 
-  list_.build(particles, owned_.size());
+  list_.build(particles, owned_.size(), image_);
   if (need_history_) restore_history(saved_rows_, list_, particles, pair_history_);
   saved_rows_.clear();
   x_at_build_.assign(particles.x.begin(), particles.x.begin() + owned_.size());
@@ -308,7 +308,7 @@ void Solver::make_ghosts() {
       halo_.add(r, static_cast<std::int32_t>(i), {-img[0] * L.x, -img[1] * L.y, -img[2] * L.z});
   }
   const double t0 = MPI_Wtime();
-  halo_.create_ghosts(comm_, particles);
+  halo_.create_ghosts(comm_, particles, image_);
   comm_seconds_ += MPI_Wtime() - t0;
 }
 
