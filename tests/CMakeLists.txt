@@ -57,6 +57,7 @@ endfunction()
 
 pstac_unit_tests(test_core core pstac_core)
 pstac_unit_tests(test_dem dem pstac_dem)
+pstac_unit_tests(test_parallel parallel pstac_parallel)
 pstac_unit_tests(test_io io pstac_io)
 pstac_unit_tests(test_scenarios scenarios pstac_scenarios)
 pstac_unit_tests(test_mesh mesh pstac_mesh)
