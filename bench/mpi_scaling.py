@@ -35,23 +35,24 @@ def mpirun(n):
     return ["mpirun", "--oversubscribe", "--bind-to", "core", "-n", str(n)] if n > 1 else []
 
 
-def pstac_once(exe, d, n_particles, ranks, steps, tag):
+def pstac_once(exe, d, n_particles, ranks, steps, tag, extra=()):
     with open(os.path.join(d, f"{tag}.ini"), "w") as f:
         f.write(db.pstac_config(n_particles, "slider", steps, out_dir=f"out_{tag}"))
     with open(os.path.join(d, f"{tag}.log"), "w") as log:
-        subprocess.run(mpirun(ranks) + [exe, f"{tag}.ini", "-q"], cwd=d, env=ENV, check=True,
-                       stdout=log, stderr=subprocess.STDOUT)
+        subprocess.run(mpirun(ranks) + [exe, f"{tag}.ini", "-q", *extra], cwd=d, env=ENV,
+                       check=True, stdout=log, stderr=subprocess.STDOUT)
     return json.load(open(os.path.join(d, f"out_{tag}", "summary.json")))
 
 
-def run_pstac(exe, work, n_particles, ranks, steps):
-    # Two runs, 1 and steps + 1 steps: the difference times the stepping alone (insertion,
-    # the first build and output excluded), as LAMMPS' "Loop time" does.
-    d = os.path.join(work, f"pstac_N{n_particles}_np{ranks}")
+def run_pstac(exe, work, n_particles, ranks, steps, extra=(), label="pstac"):
+    """Two runs, 1 and steps + 1 steps: the difference times the stepping alone (insertion,
+    the first build and output excluded), as LAMMPS' "Loop time" does. `extra`: more
+    command-line arguments (e.g. --set simulation.backend=cuda)."""
+    d = os.path.join(work, f"{label}_N{n_particles}_np{ranks}")
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
-    one = pstac_once(exe, d, n_particles, ranks, 1, "one")
-    s = pstac_once(exe, d, n_particles, ranks, steps + 1, "full")
+    one = pstac_once(exe, d, n_particles, ranks, 1, "one", extra)
+    s = pstac_once(exe, d, n_particles, ranks, steps + 1, "full", extra)
     dec, dec1 = s["decomposition"], one["decomposition"]
     wall = s["wall_time_s"] - one["wall_time_s"]
     return {
@@ -65,6 +66,7 @@ def run_pstac(exe, work, n_particles, ranks, steps):
         "ghosts": dec["ghosts"],
         "imbalance": dec["imbalance"],
         "blocks": dec["blocks"],
+        "summary": s,
     }
 
 
