@@ -14,7 +14,9 @@ constexpr int kRecord = 11; // gid, x(3), v(3), radius, mass, material, flags
 
 } // namespace
 
-GatheredParticles gather_owned(const Solver& solver, int root) {
+namespace {
+
+GatheredParticles gather_if(const Solver& solver, int root, const Vec3* lo, const Vec3* hi) {
   MPI_Comm comm = solver.comm();
   int rank = 0, nranks = 1;
   MPI_Comm_rank(comm, &rank);
@@ -24,6 +26,13 @@ GatheredParticles gather_owned(const Solver& solver, int root) {
   std::vector<double> send;
   send.reserve(owned.size() * kRecord);
   for (const std::int32_t i : owned) {
+    if (lo) {
+      const Vec3& x = P.x[i];
+      const double r = P.radius[i];
+      if (x.x + r < lo->x || x.y + r < lo->y || x.z + r < lo->z || x.x - r > hi->x ||
+          x.y - r > hi->y || x.z - r > hi->z)
+        continue;
+    }
     // gids stay below 2^53, so a double carries them exactly.
     send.insert(send.end(), {static_cast<double>(P.gid[i]), P.x[i].x, P.x[i].y, P.x[i].z, P.v[i].x,
                              P.v[i].y, P.v[i].z, P.radius[i], P.mass[i],
@@ -62,6 +71,17 @@ GatheredParticles gather_owned(const Solver& solver, int root) {
     g.flags.push_back(static_cast<std::uint32_t>(r[10]));
   }
   return g;
+}
+
+} // namespace
+
+GatheredParticles gather_owned(const Solver& solver, int root) {
+  return gather_if(solver, root, nullptr, nullptr);
+}
+
+GatheredParticles gather_owned_in_box(const Solver& solver, int root, const Vec3& lo,
+                                      const Vec3& hi) {
+  return gather_if(solver, root, &lo, &hi);
 }
 
 } // namespace pstac::dem

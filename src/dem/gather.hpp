@@ -26,4 +26,8 @@ struct GatheredParticles {
 // part of the particles on each rank: never loop over solver.particles for global answers.
 GatheredParticles gather_owned(const Solver& solver, int root = 0);
 
+// The same, only for particles whose sphere reaches into the box [lo, hi].
+GatheredParticles gather_owned_in_box(const Solver& solver, int root, const Vec3& lo,
+                                      const Vec3& hi);
+
 } // namespace pstac::dem

@@ -36,7 +36,16 @@ void Solver::insert_due() {
   // Every rank runs every inserter on the same set of existing particles (all ranks' owned
   // ones, by gid), so new ids and positions are identical everywhere; a rank keeps the new
   // particles with gid % ranks == rank until the next rebuild moves them to their blocks.
-  const GatheredParticles all = gather_owned(*this, -1);
+  // Only the particles that can touch a due inserter's region take part.
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Inserter& ins : inserters_) {
+    if (!ins.due(time)) continue;
+    const Region& g = ins.spec().region;
+    const double r = ins.spec().sizes.max_diameter();
+    lo = {std::min(lo.x, g.lo.x - r), std::min(lo.y, g.lo.y - r), std::min(lo.z, g.lo.z - r)};
+    hi = {std::max(hi.x, g.hi.x + r), std::max(hi.y, g.hi.y + r), std::max(hi.z, g.hi.z + r)};
+  }
+  const GatheredParticles all = gather_owned_in_box(*this, -1, lo, hi);
   ParticleStore scratch;
   for (std::size_t k = 0; k < all.size(); ++k)
     scratch.add(all.gid[k], all.x[k], all.radius[k], 1.0, all.material[k], all.flags[k]);
