@@ -35,3 +35,8 @@ target_compile_definitions(pstac_io PUBLIC ${HDF5_C_DEFINITIONS})
 pstac_add_module(pstac_mesh ${CMAKE_CURRENT_SOURCE_DIR}/mesh DEPS pstac_dem pstac_io)
 pstac_add_module(pstac_scenarios ${CMAKE_CURRENT_SOURCE_DIR}/scenarios DEPS pstac_dem pstac_io
   pstac_mesh)
+# The GPU path of the DEM time loop (scenarios/dem_device.cpp) when the CUDA backend is built.
+if(PSTAC_HAVE_CUDA)
+  target_link_libraries(pstac_scenarios PUBLIC pstac_cuda)
+  target_compile_definitions(pstac_scenarios PRIVATE PSTAC_WITH_CUDA=1)
+endif()

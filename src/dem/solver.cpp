@@ -44,6 +44,15 @@ void Solver::insert_due() {
   }
 }
 
+void Solver::adopt_particles(ParticleStore p) {
+  particles = std::move(p);
+  wall_history_.assign(particles.size() * walls_.size(), ContactHistory{});
+  memory_.entries.clear(); // the old list does not describe the new particles
+  store_changed_ = true;
+  rebuild();
+  forces_valid_ = false;
+}
+
 void Solver::update_ownership() {
   const std::size_t n = particles.size();
   owner_.resize(n);

@@ -45,6 +45,9 @@ public:
   // Inserts what is due now (done by step() too); call before the first step for t = 0.
   void insert_due();
   void step();
+  // Takes over a particle state computed elsewhere (the GPU backend at the end of a run),
+  // refreshing ownership and lists so that diagnostics and gathers see it.
+  void adopt_particles(ParticleStore p);
 
   ParticleStore particles;
   double time = 0.0;

@@ -6,6 +6,7 @@
 #include "io/snapshot.hpp"
 #include "io/timeseries_csv.hpp"
 #include "mesh/mesh_setup.hpp"
+#include "scenarios/dem_device.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -47,14 +48,6 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   MPI_Comm_rank(ctx.comm, &rank);
   const bool root = rank == 0;
 
-  if (root) {
-    io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
-    io::ProvenanceInput prov;
-    prov.backend = "cpu";
-    prov.command_line = ctx.command_line;
-    io::write_json_atomic(dir.provenance_json(), io::make_provenance(prov, ctx.comm));
-  }
-
   const double duration = setup.duration;
   const double dt = solver.settings().dt;
   const long total_steps = static_cast<long>(std::ceil(duration / dt - 1e-9));
@@ -87,18 +80,23 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   if (root) series = std::make_unique<io::TimeSeriesWriter>(dir.timeseries_csv(), cols);
   io::SnapshotWriter snapshots(dir, ctx.comm);
 
+  // Set once the particles of t = 0 exist (below); null: the CPU solver steps them.
+  std::unique_ptr<DeviceStepper> device;
+  auto count = [&] { return device ? device->size() : solver.particles.size(); };
+  auto energies = [&] { return device ? device->energies() : solver.energies(); };
+  auto max_speed = [&] { return device ? device->max_speed() : solver.max_speed(); };
   auto sample = [&] {
-    const auto e = solver.energies();
-    const double vmax = solver.max_speed();
-    const auto wf = solver.wall_forces();
+    const auto e = energies();
+    const double vmax = max_speed();
+    const auto wf = device ? device->wall_forces() : solver.wall_forces();
     for (mesh::MeshBody* m : meshes) m->reduce(ctx.comm);
     if (!root) return;
     std::vector<double> row = {solver.time,
-                               static_cast<double>(solver.particles.size()),
+                               static_cast<double>(count()),
                                e.translational,
                                e.rotational,
                                vmax,
-                               static_cast<double>(solver.lost())};
+                               static_cast<double>(device ? device->lost() : solver.lost())};
     for (const auto& f : wf) row.insert(row.end(), {f.x, f.y, f.z});
     for (const mesh::MeshBody* m : meshes) {
       const Vec3 &f = m->force(), &t = m->torque();
@@ -107,7 +105,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
     series->append(row);
   };
   auto snapshot = [&] {
-    const dem::ParticleStore owned = owned_copy(solver);
+    const dem::ParticleStore owned = device ? device->particles() : owned_copy(solver);
     snapshots.write(owned, owned.size(), solver.steps, solver.time);
     // Meshes at the particles' times, so ParaView shows both together.
     for (const mesh::MeshBody* m : meshes)
@@ -117,6 +115,15 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
 
   Progress progress(root && !ctx.quiet, duration, cfg.real("output", "progress_interval"));
   solver.insert_due();
+  // The backend is chosen once the particles of t = 0 exist: they are uploaded to the GPU.
+  device = select_backend(setup.backend, solver, ctx.comm, root && !ctx.quiet);
+  if (root) {
+    io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
+    io::ProvenanceInput prov;
+    prov.backend = device ? "cuda" : "cpu";
+    prov.command_line = ctx.command_line;
+    io::write_json_atomic(dir.provenance_json(), io::make_provenance(prov, ctx.comm));
+  }
   // Lattice and random fills happen at their start time; say when one fell short.
   auto report_shortfall = [&] {
     for (const auto& ins : solver.inserters())
@@ -127,27 +134,40 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                      ins.spec().name.c_str(), ins.requested() - ins.shortfall(), ins.requested());
   };
   report_shortfall();
-  solver.step(); // the first step builds lists and forces
-  double particle_steps = static_cast<double>(solver.particles.size());
+  // On the GPU, steps run in stretches up to the next sample or snapshot (state stays there).
+  auto advance = [&](long n) {
+    if (device)
+      device->step(n);
+    else
+      for (long k = 0; k < n; ++k) solver.step();
+  };
+  advance(1); // the first step builds lists and forces
+  double particle_steps = static_cast<double>(count());
   sample();
   snapshot();
-  for (long s = 1; s < total_steps; ++s) {
-    solver.step();
-    particle_steps += static_cast<double>(solver.particles.size());
+  for (long s = 1; s < total_steps;) {
+    long n = 1;
+    if (device) {
+      n = std::min(total_steps - s, ts_every - solver.steps % ts_every);
+      if (snap_every > 0) n = std::min(n, snap_every - solver.steps % snap_every);
+    }
+    advance(n);
+    s += n;
+    particle_steps += static_cast<double>(count()) * n;
     if (solver.steps % ts_every == 0) sample();
     if (snap_every > 0 && solver.steps % snap_every == 0) snapshot();
-    progress.update(solver.steps, solver.time,
-                    std::to_string(solver.particles.size()) + " particles");
+    progress.update(solver.steps, solver.time, std::to_string(count()) + " particles");
   }
   if (solver.steps % ts_every != 0) sample();
   if (snap_every == 0 || solver.steps % snap_every != 0) snapshot();
   if (root) series->close();
+  // Scenario post-processing (the pile's angle) reads the solver's particles.
+  if (device) solver.adopt_particles(device->particles());
   for (const auto& ins : solver.inserters()) {
     summary.set("insert." + ins.spec().name + ".inserted", ins.inserted());
     summary.set("insert." + ins.spec().name + ".shortfall", ins.shortfall());
   }
-  progress.finish(solver.steps, solver.time,
-                  std::to_string(solver.particles.size()) + " particles");
+  progress.finish(solver.steps, solver.time, std::to_string(count()) + " particles");
 
   DemRunResult res;
   res.wall_seconds = progress.elapsed();
@@ -155,21 +175,23 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   res.particle_steps_per_second = particle_steps / std::max(res.wall_seconds, 1e-9);
 
   summary.set("scenario", cfg.scenario());
-  summary.set("particles", solver.particles.size());
-  summary.set("lost_particles", solver.lost());
+  summary.set("particles", count());
+  summary.set("lost_particles", device ? device->lost() : solver.lost());
+  summary.set("backend", device ? "cuda" : "cpu");
   summary.set("time_step_s", dt);
   summary.set("collision_time_s", setup.collision_time);
   summary.set("steps", solver.steps);
   summary.set("simulated_time_s", solver.time);
   summary.set("wall_time_s", res.wall_seconds);
-  summary.set("neighbor_list_builds", solver.neighbor_builds());
+  summary.set("neighbor_list_builds",
+              device ? device->neighbor_builds() : solver.neighbor_builds());
   summary.set("particle_steps_per_second", res.particle_steps_per_second);
   int nranks = 1;
   MPI_Comm_size(ctx.comm, &nranks);
   summary.set("ranks", nranks);
-  const auto e = solver.energies();
+  const auto e = energies();
   summary.set("final.kinetic_energy_J", e.translational);
-  summary.set("final.max_speed_m_per_s", solver.max_speed());
+  summary.set("final.max_speed_m_per_s", max_speed());
   return res;
 }
 

@@ -56,6 +56,10 @@ void add_dem_schema(config::Schema& schema) {
       key("neighbor_interval", Type::Integer, Dim::None, "100",
           "Steps between rebuilds in interval mode.", 1, 1e9),
       key("seed", Type::Integer, Dim::None, "1", "Seed of every random number stream.", 0, 1e18),
+      choice("backend", {"auto", "cpu", "cuda"}, "auto",
+             "Where the particles are stepped. auto: on a GPU when one is visible and the run "
+             "allows it (one rank, no meshes, no insertion after the start), else on the CPU; "
+             "cuda: on a GPU or an error saying why not; cpu: on the CPU."),
   };
 
   auto& dom = schema.section("domain");
@@ -298,6 +302,7 @@ DemSetup build_dem(const config::Config& cfg, MPI_Comm comm) {
 
   DemSetup out;
   out.duration = cfg.real("simulation", "duration");
+  out.backend = cfg.string("simulation", "backend");
   const std::vector<int> mesh_mats = mesh::mesh_materials(cfg, mats);
   out.collision_time = shortest_collision_time(specs, walls, mesh_mats, mats);
   dem::SolverSettings st;

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <mpi.h>
+#include <string>
 
 namespace pstac::scenarios {
 
@@ -18,6 +19,7 @@ struct DemSetup {
   std::unique_ptr<dem::Solver> solver;
   double collision_time = 0.0; // of the stiffest, lightest pair (s)
   double duration = 0.0;       // simulated time to run (s)
+  std::string backend = "cpu"; // [simulation] backend: auto, cpu or cuda
 };
 
 // Builds the solver from a validated config; the time step is the collision time of the

@@ -2,5 +2,19 @@
 add_executable(test_cuda_contacts test_cuda_contacts.cpp)
 target_link_libraries(test_cuda_contacts PRIVATE pstac_cuda pstac_options)
 add_test(NAME gpu/contact_force_agreement COMMAND test_cuda_contacts)
-set_tests_properties(gpu/contact_force_agreement PROPERTIES LABELS "gpu;unit"
-                     SKIP_RETURN_CODE 77)
+
+add_executable(test_device_neighbors test_device_neighbors.cpp)
+target_link_libraries(test_device_neighbors PRIVATE pstac_cuda pstac_options)
+add_test(NAME gpu/neighbor_list_brute_force COMMAND test_device_neighbors)
+
+add_executable(test_device_halo test_device_halo.cpp)
+target_link_libraries(test_device_halo PRIVATE pstac_cuda pstac_options)
+add_test(NAME gpu/halo_pack_unpack COMMAND test_device_halo)
+
+add_executable(test_device_agreement test_device_agreement.cpp)
+target_link_libraries(test_device_agreement PRIVATE pstac_cuda pstac_dem pstac_options)
+add_test(NAME gpu/cpu_gpu_agreement COMMAND test_device_agreement)
+
+set_tests_properties(gpu/contact_force_agreement gpu/neighbor_list_brute_force
+                     gpu/halo_pack_unpack gpu/cpu_gpu_agreement
+                     PROPERTIES LABELS "gpu;unit" SKIP_RETURN_CODE 77)

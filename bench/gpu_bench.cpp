@@ -1,0 +1,264 @@
+// GPU benchmark: particle-steps/s of DeviceDem on dense beds of N particles for the thesis
+// model (linear spring-dashpot + Coulomb slider, rotation off) and the tangential-history
+// model (rotation on), the bytes per particle-step the kernels must move, the copy bandwidth
+// measured in the same run and the fraction of it reached; plus the thesis' 1.3 M-particle
+// rheometer-scale bed. Writes a markdown table (--out) and prints it.
+#include "bandwidth.hpp"
+#include "dem/contact/linear_normal.hpp"
+#include "device_dem.hpp"
+#include "device_info.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace pstac;
+
+namespace {
+
+struct Bed {
+  dem::Domain domain;
+  std::vector<dem::Wall> walls;
+  dem::ParticleStore particles;
+};
+
+// FCC lattice (nearest distance 1.01 d, jitter ±0.01 d, random velocities up to 0.05 m/s):
+// nx × ny conventional cells, periodic in x and y, nz cells high, on a floor. In a cylinder
+// of radius `vessel` instead when vessel > 0 (closed box around it).
+Bed fcc_bed(long n_target, double d, int nz, double vessel, unsigned seed) {
+  Bed b;
+  const double s = 1.01 * d, a = std::sqrt(2.0) * s;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  dem::Wall floor;
+  floor.type = dem::WallType::Plane;
+  floor.point = {0, 0, 0};
+  floor.axis = {0, 0, 1};
+  b.walls.push_back(floor);
+  int nx;
+  if (vessel > 0.0) {
+    nx = static_cast<int>(2.0 * vessel / a) + 1;
+    // Layers enough for n_target inside the circle (area fraction π/4 of the square).
+    nz = static_cast<int>(std::ceil(n_target / (4.0 * nx * nx * 0.785 * 0.97)));
+    b.domain.lo = {-vessel - d, -vessel - d, 0};
+    b.domain.hi = {vessel + d, vessel + d, (nz + 2) * a};
+    dem::Wall cyl;
+    cyl.type = dem::WallType::CylinderInside;
+    cyl.point = {0, 0, 0};
+    cyl.axis = {0, 0, 1};
+    cyl.radius = vessel;
+    b.walls.push_back(cyl);
+  } else {
+    nx = std::max(2, static_cast<int>(std::lround(std::sqrt(n_target / (4.0 * nz)))));
+    b.domain.lo = {0, 0, 0};
+    b.domain.hi = {nx * a, nx * a, (nz + 2) * a};
+    b.domain.periodic[0] = b.domain.periodic[1] = true;
+  }
+  std::int64_t id = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < nx; ++j)
+      for (int i = 0; i < nx; ++i)
+        for (const auto& q : basis) {
+          if (vessel > 0.0 && id >= n_target) break;
+          Vec3 x{(i + q[0] + 0.25) * a, (j + q[1] + 0.25) * a, (k + q[2]) * a + 0.51 * d};
+          if (vessel > 0.0) {
+            x.x -= vessel, x.y -= vessel;
+            if (x.x * x.x + x.y * x.y > (vessel - 0.6 * d) * (vessel - 0.6 * d)) continue;
+          }
+          x += Vec3{u(rng), u(rng), u(rng)} * (0.01 * d);
+          const std::size_t p = b.particles.add(id++, x, 0.5 * d, 2500.0, 0);
+          b.particles.v[p] = Vec3{u(rng), u(rng), u(rng)} * 0.05;
+        }
+  return b;
+}
+
+struct Model {
+  const char* name;
+  dem::TangentialLaw tangential;
+  bool rotation;
+};
+
+// Bytes the kernels must move per particle-step (each particle's data read or written once
+// per kernel; neighbours' data counted as cache hits because particles are cell-sorted):
+//   kick+drift: reads flags 4, v 24, f 24, mass 8, x 24, x_build 24; writes v 24, x 24 (156);
+//               with rotation also reads ω 24, torque 24, inertia 8, writes ω 24 (+80).
+//   forces: reads x 24, v 24, radius 8, mass 8, material 4, flags 4, count 4, 4 per list
+//           entry; writes f 24, v 24 (124 + 4E); with rotation reads ω 24, inertia 8 and
+//           writes torque 24, ω 24 (+80); with history reads and writes the 8-byte touch
+//           mask (+16) and the 24-byte spring of each entry in contact (+48 C).
+// E = list entries per particle, C = entries in contact per particle (both directions).
+double bytes_per_particle_step(const Model& m, double E, double C) {
+  double b = 156.0 + 124.0 + 4.0 * E;
+  if (m.rotation) b += 160.0;
+  if (m.tangential == dem::TangentialLaw::History) b += 16.0 + 48.0 * C;
+  return b;
+}
+
+struct Result {
+  std::string model;
+  long n = 0;
+  double rate = 0.0, spread = 0.0, E = 0.0, C = 0.0, bytes = 0.0, frac = 0.0;
+  long steps = 0, builds = 0;
+};
+
+Result measure(const Model& m, const Bed& bed, double d, double dt, long budget, double bw) {
+  dem::PairParams p;
+  p.tangential = m.tangential;
+  p.restitution = 0.6;
+  p.damping_ratio = dem::linear_damping_ratio(0.6);
+  p.friction = 0.5;
+  p.defined = true; // Kn from eq. 6.1 (v_max 0.02 m/s, Δ_max = 0.005 φ): the thesis model
+  cuda::DeviceSettings st;
+  st.dt = dt;
+  st.rotation = m.rotation;
+  st.skin = 0.2 * d;
+  cuda::DeviceDem dev(bed.domain, {p}, 1, bed.walls, st);
+  dev.upload(bed.particles);
+  dev.run(200); // warm-up: first build, the bed starts to settle
+  const long n = static_cast<long>(dev.size());
+  const long steps = std::max(30L, budget / n);
+  const long seg = std::max(10L, steps / 3);
+  std::vector<double> rates;
+  const long builds0 = dev.stats().builds;
+  for (int r = 0; r < 3; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    dev.run(seg); // returns after the device finished (it reads the flags)
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rates.push_back(static_cast<double>(n) * seg / s);
+  }
+  std::sort(rates.begin(), rates.end());
+  Result res;
+  res.model = m.name;
+  res.n = n;
+  res.rate = rates[1];
+  res.spread = (rates[2] - rates[0]) / rates[1];
+  res.steps = 3 * seg;
+  res.builds = dev.stats().builds - builds0;
+  res.E = static_cast<double>(dev.stats().neighbor_entries) / n;
+  res.C = static_cast<double>(dev.contact_entries()) / n;
+  res.bytes = bytes_per_particle_step(m, res.E, res.C);
+  res.frac = res.rate * res.bytes / bw;
+  return res;
+}
+
+std::vector<long> parse_sizes(const char* s) {
+  std::vector<long> out;
+  std::string str(s);
+  std::size_t pos = 0;
+  while (pos < str.size()) {
+    const std::size_t e = str.find(',', pos);
+    out.push_back(static_cast<long>(std::stod(str.substr(pos, e - pos))));
+    if (e == std::string::npos) break;
+    pos = e + 1;
+  }
+  return out;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<long> sizes = {100000, 300000, 1000000, 2000000, 4000000, 10000000};
+  long budget = 3000000000L; // particle-steps per (model, N), about 2 s at the target rate
+  std::string out_path;
+  bool rheometer = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--sizes" && i + 1 < argc)
+      sizes = parse_sizes(argv[++i]);
+    else if (a == "--budget" && i + 1 < argc)
+      budget = static_cast<long>(std::stod(argv[++i]));
+    else if (a == "--out" && i + 1 < argc)
+      out_path = argv[++i];
+    else if (a == "--no-rheometer")
+      rheometer = false;
+    else {
+      std::fprintf(stderr, "usage: gpu_bench [--sizes 1e5,1e6] [--budget 3e9] [--out FILE.md] "
+                           "[--no-rheometer]\n");
+      return 2;
+    }
+  }
+  if (cuda::device_count() == 0) {
+    std::fprintf(stderr, "gpu_bench: no CUDA device visible\n");
+    return 77;
+  }
+  const std::string card = cuda::device_description(0);
+  const double bw = cuda::copy_bandwidth(std::size_t{2} << 30);
+  const double d = 2e-3, dt = 3e-5;
+  const Model models[] = {{"thesis (slider, rotation off)", dem::TangentialLaw::Slider, false},
+                          {"history (spring, rotation on)", dem::TangentialLaw::History, true}};
+  std::vector<Result> results;
+  for (const Model& m : models)
+    for (long n : sizes) {
+      const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
+      results.push_back(measure(m, bed, d, dt, budget, bw));
+      const Result& r = results.back();
+      std::fprintf(stderr, "%s N=%ld: %.3e particle-steps/s\n", m.name, r.n, r.rate);
+    }
+  Result rheo;
+  if (rheometer) {
+    // 1.3 M spheres of 0.5 mm in a 50 mm vessel (the rheometer's size; the blade mesh is not
+    // on the device yet, so this is the dense bed alone).
+    const double dr = 0.5e-3;
+    const Bed bed = fcc_bed(1300000, dr, 0, 25e-3, 2);
+    rheo = measure(models[0], bed, dr, dt * 0.25, budget, bw);
+  }
+
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  std::string md;
+  char line[512];
+  md += "# GPU benchmark: dense beds on " + card + " (" + date + ")\n\n";
+  std::snprintf(line, sizeof line,
+                "Measured copy bandwidth (copy kernel, 2 GiB, read + write): %.0f GB/s. "
+                "Double precision throughout.\n\n",
+                bw / 1e9);
+  md += line;
+  md += "| model | N | particle-steps/s | spread | steps timed | rebuilds | list entries/particle "
+        "| contacts/particle | bytes/particle-step | bandwidth reached | fraction of copy "
+        "bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto row = [&](const Result& r) {
+    std::snprintf(line, sizeof line,
+                  "| %s | %ld | %.3e | %.1f%% | %ld | %ld | %.2f | %.2f | %.0f | %.0f GB/s | "
+                  "%.1f%% |\n",
+                  r.model.c_str(), r.n, r.rate, 100 * r.spread, r.steps, r.builds, r.E, r.C,
+                  r.bytes, r.rate * r.bytes / 1e9, 100 * r.frac);
+    md += line;
+  };
+  for (const Result& r : results) row(r);
+  if (rheometer) {
+    md += "\n## Rheometer-scale bed (thesis: 1.3 M particles, 5.7e11 particle-steps, 43.75 h "
+          "on a GTX 970)\n\n";
+    md += "Dense bed alone (the blade mesh is not on the device yet): 0.5 mm spheres in a 50 mm "
+          "cylindrical vessel with a floor, thesis model.\n\n";
+    md += "| model | N | particle-steps/s | spread | steps timed | rebuilds | list "
+          "entries/particle | contacts/particle | bytes/particle-step | bandwidth reached | "
+          "fraction of copy bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    row(rheo);
+    const double steps_s = rheo.rate / rheo.n;
+    std::snprintf(line, sizeof line,
+                  "\n%.0f steps/s at N = %ld: 5.7e11 particle-steps take %.1f min (thesis: "
+                  "43.75 h on a GTX 970, %.0fx faster).\n",
+                  steps_s, rheo.n, 5.7e11 / rheo.rate / 60.0,
+                  43.75 * 3600.0 / (5.7e11 / rheo.rate));
+    md += line;
+  }
+  std::printf("%s", md.c_str());
+  if (!out_path.empty()) {
+    FILE* f = std::fopen(out_path.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "gpu_bench: cannot write %s\n", out_path.c_str());
+      return 1;
+    }
+    std::fputs(md.c_str(), f);
+    std::fclose(f);
+  }
+  return 0;
+}

@@ -1,0 +1,84 @@
+// DeviceDem: particle state resident on one GPU, stepped there with no host work per step.
+#pragma once
+
+#include "dem/contact/contact_types.hpp"
+#include "dem/domain.hpp"
+#include "dem/particles.hpp"
+#include "dem/walls.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace pstac::cuda {
+
+struct DeviceSettings {
+  double dt = 1e-5;
+  Vec3 gravity{0.0, 0.0, -9.81};
+  bool rotation = true;
+  double skin = 0.0;             // Verlet skin (m)
+  bool interval_rebuild = false; // rebuild every `rebuild_interval` steps instead of on skin/2
+  long rebuild_interval = 100;
+};
+
+// What one run of steps did, for benchmarks and diagnostics.
+struct DeviceStats {
+  long builds = 0;           // neighbour-list builds so far
+  long lost = 0;             // particles removed for leaving the domain
+  long neighbor_entries = 0; // entries of the full list at the last build (2 per pair)
+  int neighbor_capacity = 0; // longest row at the last build (ELL width)
+};
+
+// The same velocity-Verlet step as dem::Solver, for one rank that owns every particle:
+// half kick + drift, rebuild (cell sort, full Verlet list, history remap) when a particle
+// moved more than skin/2, pair and wall forces, half kick. Periodic axes by minimum image.
+// Physics comes from the PSTAC_HD functions the CPU solver calls.
+class DeviceDem {
+public:
+  // `pairs` is the material pair table (n_materials² entries, MaterialTable::pairs).
+  DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParams>& pairs, int n_materials,
+            const std::vector<dem::Wall>& walls, const DeviceSettings& settings);
+  ~DeviceDem();
+  DeviceDem(const DeviceDem&) = delete;
+  DeviceDem& operator=(const DeviceDem&) = delete;
+
+  // Replaces the device state by `p` (forces are recomputed; contact histories start at zero).
+  void upload(const dem::ParticleStore& p);
+  // Advances `steps` steps on the device. Throws RunError on a non-finite velocity and
+  // InputError when two materials without a [contact] pair touch, as the CPU solver does.
+  void run(long steps);
+  // The state in device order (cell-sorted; particles are identified by gid).
+  void download(dem::ParticleStore& p) const;
+  // Force exerted BY the particles ON each wall during the last step.
+  std::vector<Vec3> wall_forces() const;
+  std::vector<dem::Wall> walls() const;
+  std::size_t size() const;
+  DeviceStats stats() const;
+  // Entries of the current list in contact (2 per touching pair), for benchmarks.
+  long contact_entries() const;
+
+  // The neighbour list as CSR rows of neighbour gids, row r belonging to particle gid
+  // row_gid[r] (for tests against brute force).
+  void neighbor_rows(std::vector<std::int64_t>& row_gid, std::vector<std::int32_t>& offsets,
+                     std::vector<std::int64_t>& neighbor_gid) const;
+
+  // Halo exchange buffers (for MPI ranks): kHaloWords doubles per particle.
+  static constexpr int kHaloWords = 15;
+  // Packs owned particles idx[0..count) (device array) into buf (device, count·kHaloWords).
+  void pack_halo(const std::int32_t* idx, int count, double* buf) const;
+  // Writes buf's particles into ghost slots slots[0..count) (device array; slots >= size()),
+  // growing the ghost region to cover them.
+  void unpack_halo(const double* buf, const std::int32_t* slots, int count);
+  int ghost_count() const;
+  // The same for host arrays (tests): returns the packed buffer / unpacks a host buffer.
+  std::vector<double> pack_halo_host(const std::vector<std::int32_t>& idx) const;
+  void unpack_halo_host(const std::vector<double>& buf, const std::vector<std::int32_t>& slots);
+  // Ghost slots [size(), size() + ghost_count()) as a particle store (tests).
+  void download_ghosts(dem::ParticleStore& p) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace pstac::cuda

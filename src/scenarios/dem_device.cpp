@@ -1,0 +1,142 @@
+#include "scenarios/dem_device.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#if PSTAC_WITH_CUDA
+#include "device_dem.hpp"
+#include "device_info.hpp"
+#endif
+
+namespace pstac::scenarios {
+
+namespace {
+
+#if PSTAC_WITH_CUDA
+class CudaStepper final : public DeviceStepper {
+public:
+  CudaStepper(dem::Solver& solver, int device)
+      : solver_(solver), device_(device),
+        dev_(solver.domain(), solver.materials().pairs, solver.materials().count(), solver.walls(),
+             settings(solver.settings())) {
+    dev_.upload(solver.particles);
+  }
+
+  void step(long n) override {
+    dev_.run(n);
+    solver_.time += n * solver_.settings().dt;
+    solver_.steps += n;
+    solver_.walls() = dev_.walls();
+    fresh_ = false;
+  }
+  const dem::ParticleStore& particles() override {
+    if (!fresh_) dev_.download(state_);
+    fresh_ = true;
+    return state_;
+  }
+  std::size_t size() const override { return dev_.size(); }
+  dem::Solver::Energies energies() override {
+    // The sums of Solver::energies(), over the downloaded state.
+    const dem::ParticleStore& P = particles();
+    dem::Solver::Energies e;
+    const Vec3 g = solver_.settings().gravity;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.flags[i] & dem::kFixed) continue;
+      e.translational += 0.5 * P.mass[i] * norm2(P.v[i]);
+      e.rotational += 0.5 * P.inertia[i] * norm2(P.w[i]);
+      e.gravitational -= P.mass[i] * dot(g, P.x[i]);
+    }
+    return e;
+  }
+  double max_speed() override {
+    double v = 0.0;
+    for (const Vec3& u : particles().v) v = std::max(v, norm(u));
+    return v;
+  }
+  std::vector<Vec3> wall_forces() override { return dev_.wall_forces(); }
+  long lost() const override { return dev_.stats().lost; }
+  long neighbor_builds() const override { return dev_.stats().builds; }
+  std::string device() const override { return cuda::device_description(device_); }
+
+private:
+  static cuda::DeviceSettings settings(const dem::SolverSettings& s) {
+    cuda::DeviceSettings d;
+    d.dt = s.dt;
+    d.gravity = s.gravity;
+    d.rotation = s.rotation;
+    d.skin = s.skin;
+    d.interval_rebuild = s.rebuild == dem::NeighborList::Mode::Interval;
+    d.rebuild_interval = s.rebuild_interval;
+    return d;
+  }
+
+  dem::Solver& solver_;
+  int device_;
+  cuda::DeviceDem dev_;
+  dem::ParticleStore state_;
+  bool fresh_ = false;
+};
+
+int local_rank(MPI_Comm comm) {
+  MPI_Comm node;
+  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int r = 0;
+  MPI_Comm_rank(node, &r);
+  MPI_Comm_free(&node);
+  return r;
+}
+#endif
+
+} // namespace
+
+std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::Solver& solver,
+                                              MPI_Comm comm, bool verbose) {
+  if (backend == "cpu") return nullptr;
+  const bool asked = backend == "cuda";
+  // Why the device path cannot take this run (empty: it can).
+  std::string why;
+  int nranks = 1;
+  MPI_Comm_size(comm, &nranks);
+  bool gpu_present = false;
+#if PSTAC_WITH_CUDA
+  gpu_present = cuda::device_count() > 0;
+  if (!gpu_present) why = "no CUDA device is visible (check the driver and CUDA_VISIBLE_DEVICES)";
+#else
+  why = "this pstac was built without CUDA (configure where nvcc is found, "
+        "PSTAC_ENABLE_CUDA=ON)";
+#endif
+  if (why.empty() && !solver.contributors().empty())
+    why = "meshes ([mesh.*]) are not on the device yet";
+  if (why.empty() && solver.inserting())
+    why = "insertion after the start (pour) is not on the device yet";
+  if (!why.empty()) {
+    if (asked) throw InputError("[simulation] backend = cuda: " + why);
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    // Without a GPU, auto is the CPU and needs no comment; with one, say why it is unused.
+    if (verbose && rank == 0 && gpu_present)
+      std::printf("pstac: backend auto: running on the CPU (%s)\n", why.c_str());
+    return nullptr;
+  }
+  if (nranks > 1) {
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    if (rank == 0)
+      std::printf("pstac: backend %s: %d ranks run on the CPU (the GPU path is single-rank "
+                  "until its halo exchange is wired to MPI)\n",
+                  backend.c_str(), nranks);
+    return nullptr;
+  }
+#if PSTAC_WITH_CUDA
+  const int id = cuda::select_device_for_rank(local_rank(comm));
+  auto stepper = std::make_unique<CudaStepper>(solver, id);
+  if (verbose) std::printf("pstac: backend cuda on %s\n", stepper->device().c_str());
+  return stepper;
+#else
+  return nullptr;
+#endif
+}
+
+} // namespace pstac::scenarios
