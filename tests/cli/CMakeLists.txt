@@ -22,6 +22,12 @@ if(TARGET pstac)
   set_tests_properties("cli/pile_run_directory" PROPERTIES LABELS unit TIMEOUT 400
                        SKIP_RETURN_CODE 77
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # [simulation] backend: cuda on a GPU agrees with cpu; without one, a clear error.
+  add_test(NAME "cli/backend_choice"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_backend.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/backend_choice)
+  set_tests_properties("cli/backend_choice" PROPERTIES LABELS "unit;gpu" TIMEOUT 300
+                       ENVIRONMENT "${PSTAC_TEST_ENV}")
   # docs/config-reference.md is generated from the schemas and must be kept current.
   add_test(NAME "cli/config_reference_current"
            COMMAND bash -c "$<TARGET_FILE:pstac> --write-config-reference ref.md && diff -u ${PROJECT_SOURCE_DIR}/docs/config-reference.md ref.md"
