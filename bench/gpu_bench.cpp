@@ -201,6 +201,15 @@ int main(int argc, char** argv) {
       const Result& r = results.back();
       std::fprintf(stderr, "%s N=%ld: %.3e particle-steps/s\n", m.name, r.n, r.rate);
     }
+  // The same model through the kernel compiled for every law (what a run mixing laws gets).
+  for (long n : sizes)
+    if (n == 1000000) {
+      setenv("PSTAC_CUDA_GENERIC_LAWS", "1", 1);
+      const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
+      results.push_back(measure(models[0], bed, d, dt, budget, bw));
+      results.back().model += ", generic kernel";
+      unsetenv("PSTAC_CUDA_GENERIC_LAWS");
+    }
   Result rheo;
   if (rheometer) {
     // 1.3 M spheres of 0.5 mm in a 50 mm vessel (the rheometer's size; the blade mesh is not

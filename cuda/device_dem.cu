@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
 #include <string>
@@ -355,6 +356,16 @@ DeviceDem::DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParam
                    p.rolling == dem::RollingLaw::ElasticPlastic;
     m.sp.rolling_history = m.sp.rolling_history || p.rolling == dem::RollingLaw::ElasticPlastic;
   }
+  bool lin_slider = true, lin_history = true;
+  for (const dem::PairParams& p : pairs) {
+    if (!p.defined) continue; // never evaluated (an error flag is raised if touched)
+    const bool plain = p.normal == dem::NormalLaw::Linear && p.cohesion == dem::CohesionLaw::None &&
+                       (p.rolling == dem::RollingLaw::None || p.rolling_friction <= 0.0);
+    lin_slider = lin_slider && plain && p.tangential == dem::TangentialLaw::Slider;
+    lin_history = lin_history && plain && p.tangential == dem::TangentialLaw::History;
+  }
+  m.sp.laws = lin_slider ? 1 : (lin_history ? 2 : 0);
+  if (std::getenv("PSTAC_CUDA_GENERIC_LAWS")) m.sp.laws = 0; // benchmark the generic kernel
   if (walls.size() > 32)
     throw InputError("the CUDA backend supports at most 32 walls; this run has " +
                      std::to_string(walls.size()));

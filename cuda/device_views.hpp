@@ -66,6 +66,9 @@ struct StepParams {
   bool read_w = false;  // ω is read (rotation on, or a non-zero ω given at upload)
   bool history = false; // some law keeps a tangential spring
   bool rolling_history = false;
+  // Every pair uses: 0 any mix of laws; 1 linear + slider; 2 linear + history (no rolling,
+  // no cohesion in 1 and 2): selects a force kernel compiled for that set only.
+  int laws = 0;
 };
 
 // Flags the kernels raise; the host reads them after each batch of steps.

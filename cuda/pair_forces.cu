@@ -20,11 +20,28 @@ __device__ const dem::PairParams& pair_params(int k) {
   return reinterpret_cast<const dem::PairParams*>(c_pairs_raw)[k];
 }
 
+// Law sets the force kernel is compiled for. With a fixed set, the pair's law enums are
+// overwritten by constants in a local copy, so the compiler drops the other laws' branches
+// of contact_force() (fewer registers); the physics is still contact_force() itself.
+enum class Laws { Any, LinearSlider, LinearHistory };
+
+template <Laws L> __device__ dem::PairParams specialise(const dem::PairParams& in) {
+  dem::PairParams p = in;
+  if constexpr (L != Laws::Any) {
+    p.normal = dem::NormalLaw::Linear;
+    p.tangential =
+        L == Laws::LinearSlider ? dem::TangentialLaw::Slider : dem::TangentialLaw::History;
+    p.rolling = dem::RollingLaw::None;
+    p.cohesion = dem::CohesionLaw::None;
+  }
+  return p;
+}
+
 __device__ bool touched(std::uint64_t mask, int k) {
   return k >= 64 || ((mask >> k) & 1u);
 }
 
-template <bool History>
+template <bool History, Laws L>
 __global__ void forces_kernel(ParticleView p, NeighborView nl, WallView wv, StepParams sp,
                               DeviceFlags* flags, int step, bool kick, bool wall_out) {
   if (flags->exceeded_step <= step) return;
@@ -59,7 +76,7 @@ __global__ void forces_kernel(ParticleView p, NeighborView nl, WallView wv, Step
     }
     if (fixed_i && (p.flags[j] & dem::kFixed)) continue;
     const int mat_j = p.material[j];
-    const dem::PairParams& pp = pair_params(mat_i * nm + mat_j);
+    const dem::PairParams pp = specialise<L>(pair_params(mat_i * nm + mat_j));
     if (!pp.defined) {
       atomicCAS(&flags->undefined_pair, 0, 1 + mat_i * nm + mat_j);
       continue;
@@ -99,7 +116,7 @@ __global__ void forces_kernel(ParticleView p, NeighborView nl, WallView wv, Step
           if (sp.rolling_history) wv.hist_r[e] = Vec3{};
         }
       } else {
-        const dem::PairParams& pp = pair_params(mat_i * nm + wall.material);
+        const dem::PairParams pp = specialise<L>(pair_params(mat_i * nm + wall.material));
         if (!pp.defined) {
           atomicCAS(&flags->undefined_pair, 0, 1 + mat_i * nm + wall.material);
         } else {
@@ -157,12 +174,18 @@ void launch_forces(const ParticleView& p, const NeighborView& nl, const WallView
                    const StepParams& sp, DeviceFlags* flags, int step, bool kick, bool wall_out,
                    cudaStream_t s) {
   if (p.n == 0) return;
-  if (sp.history)
-    forces_kernel<true>
-        <<<blocks_for(p.n), kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+  const int g = blocks_for(p.n);
+  if (sp.laws == 1)
+    forces_kernel<false, Laws::LinearSlider>
+        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+  else if (sp.laws == 2)
+    forces_kernel<true, Laws::LinearHistory>
+        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+  else if (sp.history)
+    forces_kernel<true, Laws::Any><<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
   else
-    forces_kernel<false>
-        <<<blocks_for(p.n), kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+    forces_kernel<false, Laws::Any>
+        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
   PSTAC_CUDA_CHECK(cudaGetLastError());
 }
 
