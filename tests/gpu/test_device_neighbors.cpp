@@ -79,13 +79,14 @@ int main() {
     ok = check_case("periodic x y", dom, p, 0.2 * d) && ok;
   }
   {
-    // 2 cells along x and 1 along y: periodic neighbours are the same cell or its one neighbour.
+    // 2 cells along x and 1 along y (cut-off 2.8 mm in a 6.6 mm x 4.4 mm section): the
+    // periodic neighbours are the same cell or its one neighbour, each visited once.
     dem::Domain dom;
     dom.lo = {0, 0, 0};
-    dom.hi = {5 * 1.1 * d, 2 * 1.1 * d, 10 * 1.1 * d};
+    dom.hi = {3 * 1.1 * d, 2 * 1.1 * d, 10 * 1.1 * d};
     dom.periodic[0] = dom.periodic[1] = true;
     ok = check_case("periodic, 2 x 1 cells", dom,
-                    gputest::jittered_lattice(5, 2, 10, d, 0.0, 0.0, 3), 0.3 * d) &&
+                    gputest::jittered_lattice(3, 2, 10, d, 0.0, 0.0, 3), 0.3 * d) &&
          ok;
   }
   {
