@@ -1,5 +1,6 @@
 #include "dem/gather.hpp"
 
+#include "dem/particle_record.hpp"
 #include "dem/solver.hpp"
 
 #include <algorithm>
@@ -74,6 +75,19 @@ GatheredParticles gather_if(const Solver& solver, int root, const Vec3* lo, cons
 }
 
 } // namespace
+
+ParticleStore owned_particles(const Solver& solver) {
+  ParticleStore out;
+  const auto& P = solver.particles;
+  out.reserve(solver.owned_count());
+  std::vector<double> rec;
+  for (const std::int32_t i : solver.owned_indices()) {
+    rec.clear();
+    pack_state(P, i, {}, rec);
+    unpack_state(rec.data(), out);
+  }
+  return out;
+}
 
 GatheredParticles gather_owned(const Solver& solver, int root) {
   return gather_if(solver, root, nullptr, nullptr);

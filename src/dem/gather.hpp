@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/vec3.hpp"
+#include "dem/particles.hpp"
 
 #include <cstdint>
 #include <mpi.h>
@@ -25,6 +26,10 @@ struct GatheredParticles {
 // root = -1 gives every rank the whole set. The solver's store may hold ghost copies and only
 // part of the particles on each rank: never loop over solver.particles for global answers.
 GatheredParticles gather_owned(const Solver& solver, int root = 0);
+
+// This rank's owned particles in a store of their own (no ghosts), e.g. for snapshots or to
+// hand them to another backend. Not collective.
+ParticleStore owned_particles(const Solver& solver);
 
 // The same, only for particles whose sphere reaches into the box [lo, hi].
 GatheredParticles gather_owned_in_box(const Solver& solver, int root, const Vec3& lo,

@@ -66,6 +66,10 @@ public:
   // that adds them until the next rebuild moves them to their block's owner.
   void insert_due();
   void step(); // collective
+  // Takes over a particle state computed elsewhere (the GPU backend at the end of a run):
+  // the particles of this rank, with `lost` the count lost there. Histories start at zero.
+  // Collective (a rebuild follows).
+  void adopt_particles(ParticleStore p, long lost);
 
   ParticleStore particles; // owned particles first, then ghosts
   double time = 0.0;

@@ -340,4 +340,8 @@ void Solver::restore(ParticleStore owned, std::vector<ContactHistory> wall_histo
   forces_valid_ = true;
 }
 
+void Solver::adopt_particles(ParticleStore p, long lost) {
+  restore(std::move(p), {}, {}, time, steps, next_gid_, lost);
+}
+
 } // namespace pstac::dem
