@@ -28,6 +28,12 @@ if(TARGET pstac)
                    $<TARGET_FILE:pstac> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mesh_ranks)
   set_tests_properties("cli/mesh_rank_independence" PROPERTIES LABELS mpi TIMEOUT 600
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # A force-controlled piston on 1 and 2 ranks: statistics agree (trajectories need not).
+  add_test(NAME "cli/piston_statistics"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_piston_statistics.sh
+                   $<TARGET_FILE:pstac> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/piston)
+  set_tests_properties("cli/piston_statistics" PROPERTIES LABELS mpi TIMEOUT 600
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
   # A pile on one side of the domain: re-partitioning brings the work imbalance down.
   add_test(NAME "cli/load_balance"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_load_balance.sh
