@@ -156,17 +156,20 @@ void Solver::rebuild() {
 
 void Solver::setup_blocks(double cut) {
   blocks_.setup(domain_, cut);
+  // Over two cut-offs, a pair has one periodic image in reach (rows list a partner once).
+  const Vec3 L = domain_.length();
+  const double len[3] = {L.x, L.y, L.z};
   for (int a = 0; a < 3; ++a)
-    if (domain_.periodic[a] && blocks_.dims(a) * blocks_.min_width() < 2.0 * cut - 1e-15)
-      throw CollectiveInputError("the periodic box is shorter than two neighbour cut-offs (" +
-                       std::to_string(2.0 * cut) + " m) along axis " + std::string(1, "xyz"[a]) +
-                       ": enlarge it or use smaller particles");
+    if (domain_.periodic[a] && len[a] <= 2.0 * cut)
+      throw CollectiveInputError(
+          "the periodic box is shorter than two neighbour cut-offs (" + std::to_string(2.0 * cut) +
+          " m) along axis " + std::string(1, "xyz"[a]) + ": enlarge it or use smaller particles");
   // Checked on every rank (rank 0 alone partitions, and must not fail alone).
   if (blocks_.count() < nranks_)
     throw CollectiveInputError("the domain holds only " + std::to_string(blocks_.count()) +
-                     " blocks of at least one neighbour cut-off (" + std::to_string(cut) +
-                     " m) for " + std::to_string(nranks_) +
-                     " ranks: use fewer ranks or a larger domain");
+                               " blocks of at least one neighbour cut-off (" + std::to_string(cut) +
+                               " m) for " + std::to_string(nranks_) +
+                               " ranks: use fewer ranks or a larger domain");
   block_owner_.assign(blocks_.count(), 0);
   blocks_ready_ = true;
   balance_.blocks = static_cast<std::size_t>(blocks_.count());
