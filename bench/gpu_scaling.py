@@ -38,10 +38,7 @@ def device_name(backend):
             return f"{len(names)} x {names[0]}" if names else "no GPU"
         except (OSError, subprocess.TimeoutExpired):
             return "no GPU"
-    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((l.split(":", 1)[1].strip() for l in cpu.splitlines()
-                  if l.startswith("Model name")), "CPU")
-    return f"{model}, {os.cpu_count()} cores"
+    return ms.cpu_description()
 
 
 def main():

@@ -31,6 +31,13 @@ ENV = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
            OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
+def cpu_description():
+    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((l.split(":", 1)[1].strip() for l in cpu.splitlines()
+                  if l.startswith("Model name")), "unknown CPU")
+    return f"{model}, {os.cpu_count()} cores"
+
+
 def mpirun(n):
     return ["mpirun", "--oversubscribe", "--bind-to", "core", "-n", str(n)] if n > 1 else []
 
@@ -127,13 +134,10 @@ def main():
     if a.no_results:
         return
     date = dt.date.today().isoformat()
-    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((l.split(":", 1)[1].strip() for l in cpu.splitlines()
-                  if l.startswith("Model name")), "unknown CPU")
     out = os.path.join(ROOT, "bench", "results", f"mpi-scaling-{date}.md")
     with open(out, "w") as f:
         f.write(f"# MPI scaling, 1 vs 2 ranks ({date})\n\n")
-        f.write(f"Machine: {model}, {os.cpu_count()} cores. Command: `bench/mpi_scaling.py "
+        f.write(f"Machine: {cpu_description()}. Command: `bench/mpi_scaling.py "
                 f"--n {n} --steps {a.steps}`. Dense settling bed of bench/dense_bed.py "
                 f"(slider model), {a.steps} steps; weak scaling doubles N and the box area. "
                 "Efficiency = particle-steps/s / (ranks x the 1-rank figure). comm = the "
