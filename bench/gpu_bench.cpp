@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
   }
   const std::string card = cuda::device_description(0);
   const double bw = cuda::copy_bandwidth(std::size_t{2} << 30);
+  std::fprintf(stderr, "%s: copy bandwidth %.0f GB/s\n", card.c_str(), bw / 1e9);
   const double d = 2e-3, dt = 3e-5;
   const Model models[] = {{"thesis (slider, rotation off)", dem::TangentialLaw::Slider, false},
                           {"history (spring, rotation on)", dem::TangentialLaw::History, true}};
@@ -199,7 +200,12 @@ int main(int argc, char** argv) {
       const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
       results.push_back(measure(m, bed, d, dt, budget, bw));
       const Result& r = results.back();
-      std::fprintf(stderr, "%s N=%ld: %.3e particle-steps/s\n", m.name, r.n, r.rate);
+      // Each row as soon as it is measured, in case the run is cut short.
+      std::fprintf(stderr,
+                   "%s N=%ld: %.3e particle-steps/s, E %.2f, C %.2f, %.0f B/particle-step, "
+                   "%.1f%% of %.0f GB/s, %ld rebuilds in %ld steps\n",
+                   m.name, r.n, r.rate, r.E, r.C, r.bytes, 100 * r.frac, bw / 1e9, r.builds,
+                   r.steps);
     }
   // The same model through the kernel compiled for every law (what a run mixing laws gets).
   for (long n : sizes)
@@ -217,6 +223,7 @@ int main(int argc, char** argv) {
     const double dr = 0.5e-3;
     const Bed bed = fcc_bed(1300000, dr, 0, 25e-3, 2);
     rheo = measure(models[0], bed, dr, dt * 0.25, budget, bw);
+    std::fprintf(stderr, "rheometer bed N=%ld: %.3e particle-steps/s\n", rheo.n, rheo.rate);
   }
 
   char date[32];
