@@ -293,6 +293,10 @@ struct DeviceDem::Impl {
   }
 
   void run(long steps) {
+    // The pair table lives in constant memory, one per process: load this engine's table
+    // (another DeviceDem may have loaded its own since), once this stream's kernels are done.
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+    set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
     if (!forces_valid) {
       rebuild();
       reset_exceeded();
