@@ -1,17 +1,22 @@
 // CPU vs GPU on one deterministic case per contact model: ~3000 polydisperse spheres fall
-// onto a floor and settle for 3000 steps (slider + rotation off in a box periodic in x and
-// y; history + rotation on in a rotating cylindrical vessel). Positions, velocities and the
-// force on the floor are compared by gid with dem::Solver's. Exits 77 when no GPU is visible.
+// onto a floor and settle (slider + rotation off in a box periodic in x and y; history +
+// rotation on in a rotating cylindrical vessel). Positions, velocities and the force on the
+// floor are compared by gid with dem::Solver's every 500 steps up to 3000. Exits 77 when no
+// GPU is visible.
 //
-// Why the tolerance: the two paths evaluate the same inline functions, but nvcc contracts
-// a*b+c into fused multiply-adds and the CPU half list sums each particle's forces in a
-// different order from the GPU's full list, so they differ by round-off (1e-16 relative) at
-// the first step. A granular bed amplifies such differences (contacts open and close at
-// slightly different steps). The test measures that amplification on the CPU alone, by
-// rerunning the CPU from positions perturbed by 1e-13 d, and requires the GPU to stay
-// within 1e-6 d, which is what the measured amplification allows (see docs/gpu.md);
-// a wrong kernel (a missing term, a wrong history, a missed neighbour) gives differences of
-// order 1e-3 d or more within a few hundred steps.
+// The tolerance. Both paths evaluate the same inline functions, but nvcc contracts a*b+c
+// into fused multiply-adds and today's CPU half list sums forces in another order than the
+// GPU's full list: they differ by round-off at every step. A falling, colliding bed is
+// chaotic: measured on the CPU alone (2026-12-12), initial positions perturbed by 1e-13 d
+// end up 5e-7 d apart after 1000 steps and 1e-2 d after 2000 (slider case), so no fixed
+// tolerance holds "after a few thousand steps". The yardstick is therefore measured in the
+// test: a second CPU run from positions perturbed by 1e-11 d (a hundred times the round-off
+// the two paths inject over the run). At every checkpoint where that run is still within
+// 1e-3 d of the first (before round-off has grown to the size of the motion), the GPU must
+// be at least as close to the CPU as the perturbed CPU run is, in positions, velocities
+// and floor force; later checkpoints are printed only. At least the first two checkpoints
+// must be compared. A wrong kernel (a missing term, a wrong history, a missed neighbour)
+// is 1e-3 d or more off within a few hundred steps.
 #include "dem/solver.hpp"
 #include "device_dem.hpp"
 #include "device_info.hpp"
@@ -31,7 +36,8 @@ struct Deviation {
   bool same_particles = true;
 };
 
-Deviation compare(const dem::ParticleStore& a, const dem::ParticleStore& b, double d) {
+Deviation compare(const dem::ParticleStore& a, const dem::ParticleStore& b, double d,
+                  const dem::Domain& dom) {
   Deviation dev;
   std::map<std::int64_t, std::size_t> where;
   for (std::size_t i = 0; i < b.size(); ++i) where[b.gid[i]] = i;
@@ -44,7 +50,8 @@ Deviation compare(const dem::ParticleStore& a, const dem::ParticleStore& b, doub
       dev.same_particles = false;
       continue;
     }
-    dev.x = std::max(dev.x, norm(a.x[i] - b.x[it->second]) / d);
+    // Minimum image: the two paths wrap positions across periodic sides at different steps.
+    dev.x = std::max(dev.x, norm(dom.displacement(a.x[i], b.x[it->second])) / d);
     dev.v = std::max(dev.v, norm(a.v[i] - b.v[it->second]) / vmax);
   }
   return dev;
@@ -60,15 +67,15 @@ struct Case {
 };
 
 bool run_case(const Case& c, double d) {
-  const int segments = 3, seg_steps = 1000;
+  const int segments = 6, seg_steps = 500;
   dem::Solver cpu(MPI_COMM_SELF, c.domain, c.materials, c.walls, c.settings);
   cpu.particles = c.particles;
-  // The same case from positions perturbed by 1e-13 d: how far round-off alone carries.
+  // The yardstick: the same case from positions perturbed by 1e-11 d.
   dem::Solver ref(MPI_COMM_SELF, c.domain, c.materials, c.walls, c.settings);
   ref.particles = c.particles;
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (Vec3& x : ref.particles.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-13 * d);
+  for (Vec3& x : ref.particles.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
 
   cuda::DeviceSettings ds;
   ds.dt = c.settings.dt;
@@ -79,23 +86,40 @@ bool run_case(const Case& c, double d) {
   gpu.upload(c.particles);
 
   bool ok = true;
+  int compared = 0;
   for (int s = 1; s <= segments; ++s) {
     for (int k = 0; k < seg_steps; ++k) cpu.step(), ref.step();
     gpu.run(seg_steps);
     dem::ParticleStore g;
     gpu.download(g);
-    const Deviation dg = compare(cpu.particles, g, d);
-    const Deviation dr = compare(cpu.particles, ref.particles, d);
-    const Vec3 fc = cpu.wall_forces()[0], fg = gpu.wall_forces()[0];
-    const double df = norm(fc - fg) / std::max(norm(fc), 1e-300);
-    // Limit: 1e-6 d on positions; velocities and floor force within 1e-4 relative.
-    const bool pass = dg.same_particles && dg.x <= 1e-6 && dg.v <= 1e-4 && df <= 1e-4;
-    ok = ok && pass;
-    std::printf("%s  cpu-vs-gpu %s after %d steps: max |dx|/d = %.3e (cpu-vs-perturbed-cpu "
-                "%.3e), max |dv|/vmax = %.3e (%.3e), floor force rel. diff = %.3e, "
-                "particles %zu/%zu, gpu builds %ld, cpu builds %ld\n",
-                pass ? "PASS" : "FAIL", c.name, s * seg_steps, dg.x, dr.x, dg.v, dr.v, df, g.size(),
+    const Deviation dg = compare(cpu.particles, g, d, c.domain);
+    const Deviation dr = compare(cpu.particles, ref.particles, d, c.domain);
+    const Vec3 fc = cpu.wall_forces()[0];
+    const double scale = std::max(norm(fc), 1e-300);
+    const double fg = norm(fc - gpu.wall_forces()[0]) / scale;
+    const double fr = norm(fc - ref.wall_forces()[0]) / scale;
+    const bool linear = dr.x < 1e-3;
+    const char* verdict = "INFO";
+    if (!dg.same_particles) {
+      verdict = "FAIL";
+      ok = false;
+    } else if (linear) {
+      ++compared;
+      const bool pass = dg.x <= dr.x && dg.v <= dr.v && fg <= std::max(fr, 1e-12);
+      verdict = pass ? "PASS" : "FAIL";
+      ok = ok && pass;
+    }
+    std::printf("%s  cpu-vs-gpu %s, %d steps: max |dx|/d = %.3e (perturbed cpu %.3e), "
+                "max |dv|/vmax = %.3e (%.3e), floor force rel. diff = %.3e (%.3e)%s; "
+                "particles %zu/%zu, builds gpu %ld cpu %ld\n",
+                verdict, c.name, s * seg_steps, dg.x, dr.x, dg.v, dr.v, fg, fr,
+                linear ? "" : " [not compared: round-off has grown to the motion's size]", g.size(),
                 cpu.particles.size(), gpu.stats().builds, cpu.neighbor_builds());
+  }
+  if (compared < 2) {
+    std::printf("FAIL  cpu-vs-gpu %s: only %d checkpoints before round-off saturates\n", c.name,
+                compared);
+    ok = false;
   }
   return ok;
 }
