@@ -53,6 +53,7 @@ void NeighborList::build(const ParticleStore& p, std::size_t owned,
   offsets.assign(owned + 1, 0);
   neighbors.clear(); // keeps its capacity between builds
   reverse.clear();
+  split.assign(owned, 0);
   ++builds;
   if (n == 0) return;
   xs_.resize(n);
@@ -95,6 +96,10 @@ void NeighborList::build(const ParticleStore& p, std::size_t owned,
     });
     std::sort(neighbors.begin() + offsets[i], neighbors.end(),
               [&](std::int32_t a, std::int32_t b) { return p.gid[a] < p.gid[b]; });
+    split[i] = static_cast<std::int32_t>(
+        std::upper_bound(neighbors.begin() + offsets[i], neighbors.end(), p.gid[i],
+                         [&](std::int64_t g, std::int32_t a) { return g < p.gid[a]; }) -
+        neighbors.begin());
   }
   offsets[owned] = static_cast<std::int32_t>(neighbors.size());
   // Rows ascend by gid: find each owned partner's entry for us by binary search.

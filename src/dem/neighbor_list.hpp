@@ -54,6 +54,8 @@ public:
   std::vector<std::int32_t> neighbors;
   // For entry k = (i, j) with j owned: the entry (j, i) of row j; -1 when j is a ghost.
   std::vector<std::int32_t> reverse;
+  // First entry of row i whose partner has a higher global id than i (rows ascend by gid).
+  std::vector<std::int32_t> split;
   long builds = 0;
 
   std::size_t entry_count() const { return neighbors.size(); }

@@ -46,14 +46,18 @@ template <bool History> void Solver::pair_forces() {
   touching_.assign(nb.size(), 0);
   ContactHistory scratch;
   for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t split = list_.split[i]; // entries from here have higher-gid partners
     for (std::int32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
       const std::int32_t j = nb[k];
-      const bool i_low = P.gid[i] < P.gid[j];
+      const bool i_low = k >= split;
       const bool j_owned = static_cast<std::size_t>(j) < n;
       if (!i_low && j_owned && rev[k] >= 0) continue; // j's row evaluates it
       const std::size_t lo = i_low ? i : j, hi = i_low ? j : i;
       const std::int32_t k_hi = i_low ? rev[k] : -1; // hi's entry when hi is owned here
-      const Vec3 dx = (P.x[lo] - P.x[hi]) + (image_[lo] - image_[hi]);
+      // (x_lo - x_hi) + (image_lo - image_hi); i is owned (image 0), so only a ghost j adds
+      // its image: the same value on every rank count (an owned pair's +0 changes nothing).
+      Vec3 dx = P.x[lo] - P.x[hi];
+      if (!j_owned) dx += i_low ? -image_[j] : image_[j];
       const double rs = P.radius[lo] + P.radius[hi];
       const double d2 = norm2(dx);
       const bool fixed = (P.flags[lo] & kFixed) && (P.flags[hi] & kFixed);

@@ -304,26 +304,28 @@ void Solver::sort_owned() {
 }
 
 void Solver::make_ghosts() {
-  // Each owned particle is sent to the owner of every block next to its own (and to this
-  // rank itself for periodic images), once per distinct (rank, image).
+  // Each owned particle is sent to the owner of every block next to its own that it is
+  // within one cut-off of (so the owner's rows can reach it), once per distinct (rank,
+  // image); an image on this rank itself is a ghost too. Blocks may be wider than the
+  // cut-off (their number is capped), so the distance test keeps the halo one cut-off thick.
   halo_.reset(nranks_, rank_);
   const Vec3 L = domain_.length();
-  std::vector<std::vector<std::pair<int, std::array<int, 3>>>> targets(blocks_.count());
-  std::vector<char> known(blocks_.count(), 0);
+  // A hair over the cut-off: a partner at exactly the cut-off is never in a row anyway.
+  const double reach2 = cutoff_cache_ * cutoff_cache_ * (1.0 + 1e-9);
+  std::vector<std::pair<int, std::array<int, 3>>> sent;
   for (std::size_t i = 0; i < owned_.size(); ++i) {
-    const int b = blocks_.block_of(particles.x[i]);
-    auto& t = targets[b];
-    if (!known[b]) {
-      known[b] = 1;
-      for (const parallel::BlockNeighbor& n : blocks_.neighbors(b)) {
-        const int r = block_owner_[n.block];
-        if (r == rank_ && n.image == std::array<int, 3>{0, 0, 0}) continue;
-        const std::pair<int, std::array<int, 3>> key{r, n.image};
-        if (std::find(t.begin(), t.end(), key) == t.end()) t.push_back(key);
-      }
+    const Vec3& x = particles.x[i];
+    sent.clear();
+    for (const parallel::BlockNeighbor& n : blocks_.neighbors(blocks_.block_of(x))) {
+      const int r = block_owner_[n.block];
+      if (r == rank_ && n.image == std::array<int, 3>{0, 0, 0}) continue;
+      const Vec3 shift{-n.image[0] * L.x, -n.image[1] * L.y, -n.image[2] * L.z};
+      if (blocks_.distance2(n.block, x + shift) > reach2) continue;
+      const std::pair<int, std::array<int, 3>> key{r, n.image};
+      if (std::find(sent.begin(), sent.end(), key) != sent.end()) continue;
+      sent.push_back(key);
+      halo_.add(r, static_cast<std::int32_t>(i), shift);
     }
-    for (const auto& [r, img] : t)
-      halo_.add(r, static_cast<std::int32_t>(i), {-img[0] * L.x, -img[1] * L.y, -img[2] * L.z});
   }
   const double t0 = MPI_Wtime();
   halo_.create_ghosts(comm_, particles, image_);

@@ -70,6 +70,19 @@ int BlockGrid::block_of(const Vec3& x) const {
   return i[0] + n_[0] * (i[1] + n_[1] * i[2]);
 }
 
+double BlockGrid::distance2(int b, const Vec3& x) const {
+  const auto c = coords(b);
+  const double p[3] = {x.x - domain_.lo.x, x.y - domain_.lo.y, x.z - domain_.lo.z};
+  const double inv[3] = {inv_width_.x, inv_width_.y, inv_width_.z};
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = c[a] / inv[a], hi = (c[a] + 1) / inv[a];
+    const double d = p[a] < lo ? lo - p[a] : (p[a] > hi ? p[a] - hi : 0.0);
+    d2 += d * d;
+  }
+  return d2;
+}
+
 std::array<int, 3> BlockGrid::coords(int b) const {
   return {b % n_[0], (b / n_[0]) % n_[1], b / (n_[0] * n_[1])};
 }

@@ -29,6 +29,8 @@ public:
   // Block of a position already wrapped into the domain (clamped at non-periodic sides).
   int block_of(const Vec3& x) const;
   std::array<int, 3> coords(int b) const;
+  // Squared distance from x to block b's box (0 inside it).
+  double distance2(int b, const Vec3& x) const;
   // The distinct (block, image) pairs around b, b itself under a non-zero image included
   // (a periodic axis one or two blocks long), b under image 0 excluded.
   const std::vector<BlockNeighbor>& neighbors(int b) const { return adjacent_[b]; }
