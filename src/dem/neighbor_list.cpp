@@ -114,6 +114,15 @@ void NeighborList::build(const ParticleStore& p, std::size_t owned,
       if (it != last && *it == static_cast<std::int32_t>(i))
         reverse[k] = static_cast<std::int32_t>(it - neighbors.begin());
     }
+  eval.clear();
+  eval_offsets.assign(owned + 1, 0);
+  for (std::size_t i = 0; i < owned; ++i) {
+    eval_offsets[i] = static_cast<std::int32_t>(eval.size());
+    for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+      if (k >= split[i] || static_cast<std::size_t>(neighbors[k]) >= owned || reverse[k] < 0)
+        eval.push_back(k);
+  }
+  eval_offsets[owned] = static_cast<std::int32_t>(eval.size());
 }
 
 } // namespace pstac::dem

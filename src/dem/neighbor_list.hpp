@@ -56,6 +56,10 @@ public:
   std::vector<std::int32_t> reverse;
   // First entry of row i whose partner has a higher global id than i (rows ascend by gid).
   std::vector<std::int32_t> split;
+  // The entries a rank evaluates (a pair once, from its lower-gid side): of row i, those
+  // with a higher-gid partner, and those whose lower-gid partner is a ghost (its owner is
+  // elsewhere or it is a periodic image). eval[eval_offsets[i] .. eval_offsets[i+1]).
+  std::vector<std::int32_t> eval, eval_offsets;
   long builds = 0;
 
   std::size_t entry_count() const { return neighbors.size(); }

@@ -45,13 +45,15 @@ template <bool History> void Solver::pair_forces() {
   // Only touching entries are written; the flags (one byte each) tell pass 2 which.
   touching_.assign(nb.size(), 0);
   ContactHistory scratch;
+  touching_rows_.assign(n, 0);
+  const auto& eval = list_.eval;
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t split = list_.split[i]; // entries from here have higher-gid partners
-    for (std::int32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
+    for (std::int32_t e = list_.eval_offsets[i]; e < list_.eval_offsets[i + 1]; ++e) {
+      const std::int32_t k = eval[e];
       const std::int32_t j = nb[k];
       const bool i_low = k >= split;
       const bool j_owned = static_cast<std::size_t>(j) < n;
-      if (!i_low && j_owned && rev[k] >= 0) continue; // j's row evaluates it
       const std::size_t lo = i_low ? i : j, hi = i_low ? j : i;
       const std::int32_t k_hi = i_low ? rev[k] : -1; // hi's entry when hi is owned here
       // (x_lo - x_hi) + (image_lo - image_hi); i is owned (image 0), so only a ghost j adds
@@ -84,11 +86,13 @@ template <bool History> void Solver::pair_forces() {
       const Vec3 f_hi = -out.force;
       const Vec3 t_hi = out.torque_t * (a_hi / a_lo) - out.torque_r;
       touching_[k] = 1;
+      ++touching_rows_[i];
       if (i_low) {
         entry_force_[k] = out.force;
         entry_torque_[k] = out.torque_t + out.torque_r;
         if (k_hi >= 0) {
           touching_[k_hi] = 1;
+          ++touching_rows_[j];
           entry_force_[k_hi] = f_hi;
           entry_torque_[k_hi] = t_hi;
           if constexpr (History) pair_history_[k_hi] = h; // both rows carry the spring
@@ -100,6 +104,7 @@ template <bool History> void Solver::pair_forces() {
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
+    if (touching_rows_[i] == 0) continue; // nothing to add (a free particle)
     Vec3 fi = P.f[i], ti = P.t[i];
     for (std::int32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
       if (!touching_[k]) continue;

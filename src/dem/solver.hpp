@@ -154,6 +154,7 @@ private:
   std::vector<ContactHistory> pair_history_;     // one per list entry
   std::vector<Vec3> entry_force_, entry_torque_; // what each row entry gives its particle
   std::vector<std::uint8_t> touching_;           // whether that entry is a contact now
+  std::vector<std::int32_t> touching_rows_;      // contacts per owned particle now
   std::vector<Vec3> image_;  // periodic shift of each local particle (ghost images; 0 if owned)
   ContactRows saved_rows_;   // between unpacking and the list rebuild
   ContactRows pending_rows_; // appended (restored) particles' rows
