@@ -45,6 +45,7 @@ public:
   // Force and torque of the particles ON the body during the last step: this rank's part,
   // and after reduce() the sum over ranks.
   const Vec3& local_force() const { return local_force_; }
+  const Vec3& local_torque() const { return local_torque_; } // this rank's part, last step
   const Vec3& force() const { return total_force_; }
   const Vec3& torque() const { return total_torque_; }
   Vec3 torque_point() const { return motion_->pose().apply(torque_point_ref_); }
