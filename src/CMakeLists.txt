@@ -35,3 +35,7 @@ target_compile_definitions(pstac_io PUBLIC ${HDF5_C_DEFINITIONS})
 pstac_add_module(pstac_mesh ${CMAKE_CURRENT_SOURCE_DIR}/mesh DEPS pstac_dem pstac_io)
 pstac_add_module(pstac_scenarios ${CMAKE_CURRENT_SOURCE_DIR}/scenarios DEPS pstac_dem pstac_io
   pstac_mesh)
+# Studies run scenarios in-process; the registry (in scenarios) lists them too, so the two
+# static libraries depend on each other (CMake repeats them on the link line).
+pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_scenarios)
+target_link_libraries(pstac_scenarios PUBLIC pstac_studies)

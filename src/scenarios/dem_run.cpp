@@ -41,7 +41,8 @@ dem::ParticleStore owned_copy(const dem::Solver& s) {
 } // namespace
 
 DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup& setup,
-                     const io::RunDirectory& dir, io::Summary& summary) {
+                     const io::RunDirectory& dir, io::Summary& summary,
+                     const std::function<void()>& after_step) {
   dem::Solver& solver = *setup.solver;
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
@@ -69,7 +70,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
     std::printf("pstac: %s, dt = %.4g s (%.4g of the collision time %.4g s), %ld steps to "
                 "t = %.4g s, output in %s\n",
                 cfg.scenario().c_str(), dt, dt / setup.collision_time, setup.collision_time,
-                total_steps, duration, dir.root().c_str());
+                total_steps, solver.time + duration, dir.root().c_str());
 
   std::vector<io::Column> cols = {{"time", "s"},           {"particles", ""},
                                   {"kinetic_energy", "J"}, {"rotational_energy", "J"},
@@ -115,7 +116,8 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                            solver.time);
   };
 
-  Progress progress(root && !ctx.quiet, duration, cfg.real("output", "progress_interval"));
+  Progress progress(root && !ctx.quiet, solver.time + duration,
+                    cfg.real("output", "progress_interval"));
   solver.insert_due();
   // Lattice and random fills happen at their start time; say when one fell short.
   auto report_shortfall = [&] {
@@ -128,11 +130,13 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   };
   report_shortfall();
   solver.step(); // the first step builds lists and forces
+  if (after_step) after_step();
   double particle_steps = static_cast<double>(solver.particles.size());
   sample();
   snapshot();
   for (long s = 1; s < total_steps; ++s) {
     solver.step();
+    if (after_step) after_step();
     particle_steps += static_cast<double>(solver.particles.size());
     if (solver.steps % ts_every == 0) sample();
     if (snap_every > 0 && solver.steps % snap_every == 0) snapshot();

@@ -284,7 +284,8 @@ double shortest_collision_time(const std::vector<dem::InsertSpec>& specs,
 
 } // namespace
 
-DemSetup build_dem(const config::Config& cfg, MPI_Comm comm) {
+DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
+                   const std::vector<std::string>& body_materials) {
   dem::MaterialTable mats = dem::build_material_table(cfg);
   std::vector<dem::Wall> walls;
   for (const auto& name : cfg.instances("wall")) walls.push_back(build_wall(cfg, name, mats));
@@ -298,7 +299,8 @@ DemSetup build_dem(const config::Config& cfg, MPI_Comm comm) {
 
   DemSetup out;
   out.duration = cfg.real("simulation", "duration");
-  const std::vector<int> mesh_mats = mesh::mesh_materials(cfg, mats);
+  std::vector<int> mesh_mats = mesh::mesh_materials(cfg, mats);
+  for (const auto& m : body_materials) mesh_mats.push_back(mats.index(m, "body material"));
   out.collision_time = shortest_collision_time(specs, walls, mesh_mats, mats);
   dem::SolverSettings st;
   st.dt = cfg.real("simulation", "timestep");

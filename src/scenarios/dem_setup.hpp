@@ -22,6 +22,9 @@ struct DemSetup {
 
 // Builds the solver from a validated config; the time step is the collision time of the
 // stiffest, lightest pair times [simulation] timestep_fraction unless timestep is given.
-DemSetup build_dem(const config::Config& cfg, MPI_Comm comm);
+// `body_materials` names the materials of bodies a scenario adds itself (the rheometer's
+// vessel and blade), so that their pairs with the particles count for the time step too.
+DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
+                   const std::vector<std::string>& body_materials = {});
 
 } // namespace pstac::scenarios

@@ -62,11 +62,34 @@ dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& sol
                            cfg.real("pile", "fit_low"), cfg.real("pile", "fit_high"));
 }
 
-int run_pile(const config::Config& cfg, const RunContext& ctx) {
+// The scalar part of a result from rank 0 to every rank.
+void broadcast_scalars(dem::ReposeResult& r, MPI_Comm comm) {
+  double v[7] = {r.angle_deg,
+                 r.std_deg,
+                 r.stderr_deg,
+                 r.base_radius,
+                 r.apex.z,
+                 r.valid ? 1.0 : 0.0,
+                 static_cast<double>(r.particles)};
+  MPI_Bcast(v, 7, MPI_DOUBLE, 0, comm);
+  r.angle_deg = v[0];
+  r.std_deg = v[1];
+  r.stderr_deg = v[2];
+  r.base_radius = v[3];
+  r.apex.z = v[4];
+  r.valid = v[5] != 0.0;
+  r.particles = static_cast<int>(v[6]);
+  int n = static_cast<int>(r.sector_deg.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, comm);
+  r.sector_deg.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(r.sector_deg.data(), n, MPI_DOUBLE, 0, comm);
+}
+
+PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
   DemSetup setup = build_dem(cfg, ctx.comm);
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
   io::Summary summary;
-  run_dem(cfg, ctx, setup, dir, summary);
+  const DemRunResult run = run_dem(cfg, ctx, setup, dir, summary);
 
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
@@ -97,7 +120,9 @@ int run_pile(const config::Config& cfg, const RunContext& ctx) {
       std::printf("pstac: results in %s\n", dir.root().c_str());
     }
   }
-  return 0;
+  PileOutcome out{pile, run.wall_seconds, dir.root().string()};
+  broadcast_scalars(out.repose, ctx.comm);
+  return out;
 }
 
 } // namespace
@@ -108,6 +133,11 @@ const config::Schema& pile_schema() {
 }
 
 int pile_run(const config::Config& cfg, const RunContext& ctx) {
+  run_pile(cfg, ctx);
+  return 0;
+}
+
+PileOutcome pile_experiment(const config::Config& cfg, const RunContext& ctx) {
   return run_pile(cfg, ctx);
 }
 

@@ -1,6 +1,8 @@
 #include "scenarios/registry.hpp"
 
 #include "scenarios/pile.hpp"
+#include "scenarios/rheometer.hpp"
+#include "studies/calibration.hpp"
 
 namespace pstac::scenarios {
 
@@ -8,6 +10,11 @@ const std::vector<ScenarioInfo>& all() {
   static const std::vector<ScenarioInfo> list = {
       {"pile", "particles poured on a plate form a pile; measures the angle of repose",
        &pile_schema, &pile_run},
+      {"rheometer", "virtual FT4 rheometer: downward test, blade force, torque and flow energy",
+       &rheometer_schema, &rheometer_run},
+      // Studies run the scenarios above in-process (src/studies/).
+      {"calibrate", "study: mu_pp (VE1), mu_pv (VE2) and V_max (rheometer) of a virtual avatar",
+       &studies::calibration_schema, &studies::calibration_run},
   };
   return list;
 }

@@ -22,6 +22,13 @@ if(TARGET pstac)
   set_tests_properties("cli/pile_run_directory" PROPERTIES LABELS unit TIMEOUT 400
                        SKIP_RETURN_CODE 77
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # The rheometer's F and T history on 1 and 2 ranks, eq. 6.5 and the energy integral.
+  add_test(NAME "cli/rheometer_rank_independence"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_rheometer_ranks.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/rheometer_ranks)
+  set_tests_properties("cli/rheometer_rank_independence" PROPERTIES LABELS mpi TIMEOUT 900
+                       FAIL_REGULAR_EXPRESSION "FAIL "
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
   # docs/config-reference.md is generated from the schemas and must be kept current.
   add_test(NAME "cli/config_reference_current"
            COMMAND bash -c "$<TARGET_FILE:pstac> --write-config-reference ref.md && diff -u ${PROJECT_SOURCE_DIR}/docs/config-reference.md ref.md"

@@ -1,0 +1,344 @@
+// Scenario "rheometer": a virtual FT4 downward test (thesis §6.3.3). The powder fills the
+// vessel and settles while the blade waits above it; the blade then drops straight to just
+// above the measured bed surface, optionally conditions the bed (down and up with the blade
+// turning the other way, so its edges slice), and finally descends along its helix at the
+// tip speed to the end height. Every step of the test adds this rank's blade force and torque
+// to time bins; the bins are summed over ranks at the end, so the history does not depend on
+// the rank count beyond round-off. Phases write their own run directories (fill/,
+// conditioning/, test/); rheometer.csv and summary.json sit at the top.
+#include "scenarios/rheometer.hpp"
+
+#include "core/config/schema_keys.hpp"
+#include "core/error.hpp"
+#include "dem/gather.hpp"
+#include "io/atomic_file.hpp"
+#include "io/measured_data.hpp"
+#include "io/timeseries_csv.hpp"
+#include "mesh/generators_ft4.hpp"
+#include "mesh/mesh_body.hpp"
+#include "mesh/motion_program.hpp"
+#include "scenarios/dem_run.hpp"
+#include "scenarios/flow_energy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pstac::scenarios {
+
+namespace {
+
+using config::Dim;
+using config::Type;
+
+config::Schema make_schema() {
+  config::Schema s;
+  s.scenario = "rheometer";
+  s.help = "Virtual FT4 rheometer: downward test; blade force, torque and flow energy.";
+  add_dem_schema(s);
+  // The phases set the run length (fill + settle, approach, conditioning, test).
+  for (auto& key : s.section("simulation").keys)
+    if (key.name == "duration") {
+      key.required = false;
+      key.default_value = "0";
+      key.help = "Not used by the rheometer: [rheometer] settle_time and the blade programme "
+                 "set the run length.";
+    }
+  auto& r = s.section("rheometer");
+  r.help = "Vessel, blade and the test programme (thesis §6.3.3); [simulation] duration is "
+           "not used: the phases set the run length.";
+  auto k = [](std::string n, Type t, Dim d, std::string def, std::string help, double lo = -1e300,
+              double hi = 1e300) { return config::key(n, t, d, def, help, lo, hi); };
+  r.keys = {
+      config::choice("vessel", {"50mm", "25mm"}, "50mm", "Vessel bore (generators_ft4)."),
+      config::choice("blade", {"48mm", "23.5mm"}, "48mm", "Impeller (generators_ft4)."),
+      k("vessel_height", Type::Real, Dim::Length, "0", "Vessel height (0: the generator's).", 0),
+      k("vessel_material", Type::String, Dim::None, "vessel", "Material of the vessel."),
+      k("blade_material", Type::String, Dim::None, "blade", "Material of the blade."),
+      k("tip_speed", Type::Real, Dim::Velocity, "100mm/s", "Blade tip speed of the test.", 1e-6),
+      k("helix_angle", Type::Real, Dim::Angle, "-5deg", "Helix angle of the test (< 0: downward).",
+        -1.5, -1e-3),
+      k("settle_time", Type::Real, Dim::Time, "0.5s",
+        "Filling and settling before the blade moves (insertion must end before it).", 0),
+      k("park_height", Type::Real, Dim::Length, "0",
+        "Blade bottom above the floor while the powder settles (0: the vessel rim).", 0),
+      k("clearance", Type::Real, Dim::Length, "1mm",
+        "Blade bottom above the bed surface when the test starts.", 0),
+      k("approach_speed", Type::Real, Dim::Velocity, "0.2m/s",
+        "Straight drop of the blade, without turning, to the start of the test.", 1e-6),
+      k("end_height", Type::Real, Dim::Length, "4mm", "Blade bottom above the floor at the end.",
+        0),
+      config::key("conditioning", Type::Bool, Dim::None, "off",
+                  "Condition the bed first: down and up at the tip speed, turning the other way."),
+      k("conditioning_rest", Type::Real, Dim::Time, "50ms", "Rest after conditioning.", 0),
+      k("sample_interval", Type::Real, Dim::Time, "5ms",
+        "Test time per row of rheometer.csv (force and torque are averages over it).", 1e-6),
+      k("surface_fraction", Type::Real, Dim::None, "0.97",
+        "Bed surface: this quantile of particle tops within 0.8 of the bore radius.", 0.5, 1.0),
+      config::existing_file("measured", "Measured data to compare with (docs/measured-data.md)."),
+  };
+  return s;
+}
+
+// Bed surface on every rank: a high quantile of the particle tops near the axis, so a few
+// particles thrown up by the blade or the fill do not count.
+double bed_surface(const dem::Solver& solver, double bore_radius, double quantile) {
+  const dem::GatheredParticles P = dem::gather_owned(solver, 0);
+  std::vector<double> tops;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.flags[i] & dem::kFixed) continue;
+    if (std::hypot(P.x[i].x, P.x[i].y) > 0.8 * bore_radius) continue;
+    tops.push_back(P.x[i].z + P.radius[i]);
+  }
+  double z = 0.0;
+  int rank = 0;
+  MPI_Comm_rank(solver.comm(), &rank);
+  if (rank == 0 && !tops.empty()) {
+    const std::size_t q =
+        std::min(tops.size() - 1, static_cast<std::size_t>(quantile * tops.size()));
+    std::nth_element(tops.begin(), tops.begin() + static_cast<long>(q), tops.end());
+    z = tops[q];
+  }
+  MPI_Bcast(&z, 1, MPI_DOUBLE, 0, solver.comm());
+  return z;
+}
+
+// Every inserted material needs a contact pair with the vessel and the blade (MeshBody would
+// only find out at the first touch, after the fill).
+void check_pairs(const DemSetup& setup, const std::vector<int>& body_materials) {
+  const dem::Solver& s = *setup.solver;
+  for (const auto& ins : s.inserters()) {
+    const auto& sp = ins.spec();
+    for (int b : body_materials)
+      if (!s.materials().pair(sp.material, b).defined)
+        throw InputError("rheometer: no [contact] section for '" +
+                         s.materials().materials[sp.material].name + "' and '" +
+                         s.materials().materials[b].name + "'");
+  }
+}
+
+struct Bins {
+  double t0 = 0.0, width = 0.0;
+  std::vector<double> fz, tz, work, dt; // integrals over each bin (this rank, then summed)
+  void add(double t_mid, double f, double tq, double w, double dt_step) {
+    const long b = static_cast<long>(std::floor((t_mid - t0) / width));
+    if (b < 0) return;
+    const auto i = static_cast<std::size_t>(b);
+    if (i >= fz.size()) {
+      fz.resize(i + 1);
+      tz.resize(i + 1);
+      work.resize(i + 1);
+      dt.resize(i + 1);
+    }
+    fz[i] += f * dt_step;
+    tz[i] += tq * dt_step;
+    work[i] += w;
+    dt[i] += dt_step;
+  }
+  void reduce(MPI_Comm comm) {
+    long n = static_cast<long>(fz.size()), nmax = 0;
+    MPI_Allreduce(&n, &nmax, 1, MPI_LONG, MPI_MAX, comm);
+    for (auto* v : {&fz, &tz, &work, &dt}) {
+      v->resize(static_cast<std::size_t>(nmax));
+      MPI_Allreduce(MPI_IN_PLACE, v->data(), static_cast<int>(nmax), MPI_DOUBLE, MPI_SUM, comm);
+    }
+  }
+};
+
+RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(ctx.comm, &rank);
+  MPI_Comm_size(ctx.comm, &nranks);
+  const bool root = rank == 0;
+  const std::string R = "rheometer";
+
+  DemSetup setup =
+      build_dem(cfg, ctx.comm, {cfg.string(R, "vessel_material"), cfg.string(R, "blade_material")});
+  dem::Solver& solver = *setup.solver;
+  const auto& mats = solver.materials();
+  const int vessel_mat =
+      mats.index(cfg.string(R, "vessel_material"), "[rheometer] vessel_material");
+  const int blade_mat = mats.index(cfg.string(R, "blade_material"), "[rheometer] blade_material");
+  check_pairs(setup, {vessel_mat, blade_mat});
+
+  mesh::Ft4VesselSpec vs =
+      cfg.string(R, "vessel") == "50mm" ? mesh::ft4_vessel_50mm() : mesh::ft4_vessel_25mm();
+  if (cfg.real(R, "vessel_height") > 0.0) vs.height = cfg.real(R, "vessel_height");
+  mesh::Ft4ImpellerSpec bs =
+      cfg.string(R, "blade") == "48mm" ? mesh::ft4_impeller_48mm() : mesh::ft4_impeller_23_5mm();
+  const double blade_radius = 0.5 * bs.diameter;
+  if (!(blade_radius < 0.5 * vs.diameter))
+    throw InputError(cfg.source_file() + ": [rheometer] the blade does not fit the vessel");
+  const double park = cfg.real(R, "park_height") > 0.0 ? cfg.real(R, "park_height") : vs.height;
+  bs.center = {0.0, 0.0, park + 0.5 * bs.blade_height};
+  const double skin = solver.settings().skin;
+  solver.add_contributor(std::make_unique<mesh::MeshBody>(
+      "vessel", mesh::make_ft4_vessel(vs), vessel_mat,
+      std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()), mats, skin, ctx.comm));
+  auto program = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, 1.0}, bs.center);
+  mesh::ProgramMotion* blade_motion = program.get();
+  auto blade_body = std::make_unique<mesh::MeshBody>(
+      "blade", mesh::make_ft4_impeller(bs), blade_mat, std::move(program), mats, skin, ctx.comm);
+  mesh::MeshBody* blade = blade_body.get();
+  solver.add_contributor(std::move(blade_body));
+  auto blade_bottom = [&](double t) { return park + blade_motion->travel_at(t); };
+
+  const std::filesystem::path top = cfg.string("output", "dir");
+  io::RunDirectory dir(top, ctx.comm);
+  if (root) io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
+  io::Summary summary;
+  auto phase = [&](const std::string& name, double duration,
+                   const std::function<void()>& hook = {}) {
+    setup.duration = duration;
+    io::RunDirectory sub(top / name, ctx.comm);
+    io::Summary s;
+    const DemRunResult r = run_dem(cfg, ctx, setup, sub, s, hook);
+    if (root) s.write(sub.summary_json());
+    summary.set("phases." + name + ".wall_time_s", r.wall_seconds);
+    summary.set("phases." + name + ".end_time_s", solver.time);
+    return r.wall_seconds;
+  };
+
+  double wall = 0.0;
+  const double settle = cfg.real(R, "settle_time");
+  wall += phase("fill", settle);
+  for (const auto& ins : solver.inserters())
+    if (!ins.finished())
+      throw InputError(cfg.source_file() + ": [insert." + ins.spec().name +
+                       "] is still inserting at the end of [rheometer] settle_time");
+
+  const double tip = cfg.real(R, "tip_speed"), alpha = cfg.real(R, "helix_angle");
+  const mesh::HelicalRates test = mesh::helical_rates(tip, blade_radius, alpha);
+  const double approach = cfg.real(R, "approach_speed"), clearance = cfg.real(R, "clearance");
+  const double end_h = cfg.real(R, "end_height");
+  // Drops the blade straight from where it is to `clearance` above the surface; returns when.
+  auto add_approach = [&](double surface) {
+    const double t = solver.time, from = blade_bottom(t), to = surface + clearance;
+    if (to > from)
+      throw InputError(cfg.source_file() + ": the bed surface is above the parked "
+                                           "blade; raise [rheometer] park_height");
+    const double dur = (from - to) / approach;
+    blade_motion->append({t, t + dur, -approach, 0.0});
+    return t + dur;
+  };
+  const double bore = 0.5 * vs.diameter;
+  const double q = cfg.real(R, "surface_fraction");
+  double surface = bed_surface(solver, bore, q);
+  summary.set("bed.surface_after_fill_m", surface);
+  if (!(surface - end_h > 0.0))
+    throw InputError(cfg.source_file() + ": the bed surface (" + std::to_string(surface * 1e3) +
+                     " mm) is below [rheometer] end_height");
+
+  if (cfg.boolean(R, "conditioning")) {
+    // The same helix, turning the other way: the blade's edges slice instead of pushing.
+    const double t1 = add_approach(surface);
+    const double travel = surface + clearance - end_h;
+    const double down = travel / std::fabs(test.axial_speed);
+    blade_motion->append({t1, t1 + down, test.axial_speed, -test.omega});
+    blade_motion->append({t1 + down, t1 + 2 * down, -test.axial_speed, test.omega});
+    const double rest = cfg.real(R, "conditioning_rest");
+    // Back up to the start height and then at rest until the phase ends.
+    wall += phase("conditioning", blade_motion->end_time() - solver.time + rest);
+    surface = bed_surface(solver, bore, q);
+    summary.set("bed.surface_after_conditioning_m", surface);
+  }
+  const double t_start = add_approach(surface);
+  const double travel = surface + clearance - end_h;
+  const double t_end = t_start + travel / std::fabs(test.axial_speed);
+  blade_motion->append({t_start, t_end, test.axial_speed, test.omega});
+
+  Bins bins;
+  bins.t0 = t_start;
+  bins.width = cfg.real(R, "sample_interval");
+  const double sign_w = test.omega >= 0.0 ? 1.0 : -1.0;
+  const double dt = solver.settings().dt;
+  auto probe = [&] {
+    // The force of the last step acted from time - dt to time; the blade's rates are those
+    // of that interval (velocity() is already the next interval's at a segment change).
+    const double tm = solver.time - 0.5 * dt;
+    if (tm < t_start || tm > t_end) return;
+    const double f_res = blade->local_force().z;            // powder pushes the blade up
+    const double t_res = -sign_w * blade->local_torque().z; // and brakes its turning
+    const double work = (f_res * std::fabs(test.axial_speed) + t_res * std::fabs(test.omega)) * dt;
+    bins.add(tm, f_res, t_res, work, dt);
+  };
+  wall += phase("test", t_end - solver.time + 0.5 * dt, probe);
+  bins.reduce(ctx.comm);
+
+  RheometerOutcome out;
+  out.dir = top.string();
+  std::unique_ptr<io::TimeSeriesWriter> csv;
+  if (root)
+    csv = std::make_unique<io::TimeSeriesWriter>(dir.root() / "rheometer.csv",
+                                                 std::vector<io::Column>{{"time", "s"},
+                                                                         {"height", "m"},
+                                                                         {"force", "N"},
+                                                                         {"torque", "N m"},
+                                                                         {"energy_gradient", "J/m"},
+                                                                         {"energy", "J"}});
+  double e = 0.0;
+  for (std::size_t i = 0; i < bins.fz.size(); ++i) {
+    if (!(bins.dt[i] > 0.0)) continue;
+    const double t_mid = bins.t0 + (i + 0.5) * bins.width;
+    const double f = bins.fz[i] / bins.dt[i], tq = bins.tz[i] / bins.dt[i];
+    e += bins.work[i];
+    out.height.push_back(blade_bottom(std::min(t_mid, t_end)));
+    out.force.push_back(f);
+    out.torque.push_back(tq);
+    out.gradient.push_back(energy_gradient(f, tq, blade_radius, alpha));
+    out.energy.push_back(e);
+    if (csv) csv->append({t_mid, out.height.back(), f, tq, out.gradient.back(), e});
+  }
+  if (csv) csv->close();
+  out.total_energy = e;
+  out.wall_seconds = wall;
+
+  summary.set("scenario", "rheometer");
+  summary.set("ranks", nranks);
+  summary.set("particles", solver.particles.size());
+  summary.set("bed.surface_m", surface);
+  summary.set("blade.radius_m", blade_radius);
+  summary.set("blade.tip_speed_m_per_s", tip);
+  summary.set("blade.helix_angle_rad", alpha);
+  summary.set("blade.omega_rad_per_s", test.omega);
+  summary.set("blade.axial_speed_m_per_s", test.axial_speed);
+  summary.set("test.start_height_m", blade_bottom(t_start));
+  summary.set("test.end_height_m", blade_bottom(t_end));
+  summary.set("test.samples", out.height.size());
+  summary.set("flow_energy_J", out.total_energy);
+  const LineFit fit = fit_line(out.height, out.gradient);
+  summary.set("energy_gradient_fit.slope_J_per_m2", fit.slope);
+  summary.set("energy_gradient_fit.intercept_J_per_m", fit.intercept);
+  summary.set("wall_time_s", wall);
+  if (cfg.has(R, "measured")) summary.set("measured_file", cfg.string(R, "measured"));
+  if (root) {
+    summary.write(dir.summary_json());
+    if (!ctx.quiet) {
+      std::printf("pstac: flow energy %.4g mJ over %.2f mm of blade travel (tip speed %.0f mm/s, "
+                  "%.2f rad/s, %.2f mm/s down)\n",
+                  e * 1e3, (blade_bottom(t_start) - blade_bottom(t_end)) * 1e3, tip * 1e3,
+                  test.omega, -test.axial_speed * 1e3);
+      std::printf("pstac: results in %s; plot: /usr/bin/python3 scripts/plot_rheometer.py %s\n",
+                  dir.root().c_str(), dir.root().c_str());
+    }
+  }
+  return out;
+}
+
+} // namespace
+
+const config::Schema& rheometer_schema() {
+  static const config::Schema schema = make_schema();
+  return schema;
+}
+
+int rheometer_run(const config::Config& cfg, const RunContext& ctx) {
+  run(cfg, ctx);
+  return 0;
+}
+
+RheometerOutcome rheometer_experiment(const config::Config& cfg, const RunContext& ctx) {
+  return run(cfg, ctx);
+}
+
+} // namespace pstac::scenarios

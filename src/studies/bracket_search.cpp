@@ -1,0 +1,90 @@
+#include "studies/bracket_search.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace pstac::studies {
+
+Evaluation summarize(double x, std::vector<double> replicates) {
+  Evaluation e;
+  e.x = x;
+  e.replicates = std::move(replicates);
+  const std::size_t n = e.replicates.size();
+  if (n == 0) return e;
+  double s = 0.0;
+  for (double v : e.replicates) s += v;
+  e.mean = s / static_cast<double>(n);
+  if (n > 1) {
+    double ss = 0.0;
+    for (double v : e.replicates) ss += (v - e.mean) * (v - e.mean);
+    e.stderr_mean = std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n));
+  }
+  return e;
+}
+
+SearchResult bracket_search(const SearchSettings& s,
+                            const std::function<Evaluation(double)>& evaluate) {
+  if (!(s.hi > s.lo)) throw InputError("calibration bracket needs hi > lo");
+  if (!(s.tolerance > 0.0)) throw InputError("calibration tolerance must be > 0");
+  if (s.max_evaluations < 2) throw InputError("calibration needs at least 2 evaluations");
+  SearchResult r;
+  auto run = [&](double x) {
+    Evaluation e = evaluate(x);
+    e.x = x;
+    r.history.push_back(e);
+    if (r.history.size() == 1 || std::abs(e.mean - s.target) < std::abs(r.best.mean - s.target)) {
+      r.best = e;
+      r.x = x;
+    }
+    return e;
+  };
+  auto done = [&](const Evaluation& e) { return std::abs(e.mean - s.target) <= s.tolerance; };
+
+  Evaluation a = run(s.lo);
+  if (done(a)) {
+    r.converged = true;
+    r.message = "lower bracket end within tolerance";
+    return r;
+  }
+  Evaluation b = run(s.hi);
+  if (done(b)) {
+    r.converged = true;
+    r.message = "upper bracket end within tolerance";
+    return r;
+  }
+  const double ga = a.mean - s.target, gb = b.mean - s.target;
+  if (ga * gb > 0.0) {
+    r.message = fmt::format("target {:.4g} not bracketed: {:.4g} at {:.4g}, {:.4g} at {:.4g}",
+                            s.target, a.mean, a.x, b.mean, b.x);
+    return r;
+  }
+  while (static_cast<int>(r.history.size()) < s.max_evaluations) {
+    const double w = b.x - a.x;
+    if (s.x_resolution > 0.0 && std::abs(w) < s.x_resolution) {
+      r.message = fmt::format("bracket [{:.4g}, {:.4g}] narrower than the resolution {:.4g} "
+                              "without reaching the tolerance (noise larger than tolerance?)",
+                              a.x, b.x, s.x_resolution);
+      return r;
+    }
+    const double fa = a.mean - s.target, fb = b.mean - s.target;
+    double x = a.x - fa * w / (fb - fa);
+    x = std::clamp(x, a.x + 0.1 * w, b.x - 0.1 * w);
+    const Evaluation e = run(x);
+    if (done(e)) {
+      r.converged = true;
+      r.message = fmt::format("within tolerance after {} evaluations", r.history.size());
+      return r;
+    }
+    if ((e.mean - s.target) * fa > 0.0)
+      a = e;
+    else
+      b = e;
+  }
+  r.message = fmt::format("no evaluation within tolerance after {} evaluations", r.history.size());
+  return r;
+}
+
+} // namespace pstac::studies

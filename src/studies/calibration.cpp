@@ -1,0 +1,351 @@
+// Study "calibrate" (thesis §6.3): three stages, each a bracketed root search on a noisy
+// response, each trial a scenario run in this process on the whole communicator:
+//   1. mu_pp: VE1 (bed dropped on a sheet of fixed particles) to the target angle of repose;
+//   2. mu_pv: VE2 (bed dropped on a plate of the vessel material), mu_pp fixed at stage 1's;
+//   3. V_max: the virtual rheometer's cumulative flow energy to the measured one (optional).
+// Replicates of a trial shift the bed sideways against the sheet by a seeded random offset,
+// so they sample the pile's sensitivity to its initial lattice rather than repeat one run.
+#include "studies/calibration.hpp"
+
+#include "core/config/schema_keys.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/measured_data.hpp"
+#include "io/summary_json.hpp"
+#include "scenarios/pile.hpp"
+#include "scenarios/rheometer.hpp"
+#include "studies/avatar.hpp"
+#include "studies/bracket_search.hpp"
+#include "studies/energy_match.hpp"
+#include "studies/trial_log.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <random>
+
+namespace pstac::studies {
+
+namespace {
+
+using config::Dim;
+using config::Type;
+
+config::Schema make_schema() {
+  config::Schema s;
+  s.scenario = "calibrate";
+  s.help = "Calibration of a virtual avatar: mu_pp (VE1), mu_pv (VE2), V_max (rheometer).";
+  auto& c = s.section("calibrate");
+  c.help = "Stages, targets and brackets of the calibration (thesis §6.3); see README.";
+  auto k = [](std::string n, Type t, Dim d, std::string def, std::string help, double lo = -1e300,
+              double hi = 1e300) { return config::key(n, t, d, def, help, lo, hi); };
+  c.keys = {
+      config::required(config::existing_file("ve1", "VE1 pile config (bed on a sheet of fixed "
+                                                    "particles).")),
+      config::required(config::existing_file("ve2", "VE2 pile config (bed on a plate of the "
+                                                    "vessel material).")),
+      config::existing_file("rheometer", "Rheometer config for the V_max stage (empty: skip)."),
+      config::existing_file(
+          "measured_energy",
+          "Measured cumulative flow energy (docs/measured-data.md), V_max stage."),
+      k("particle_material", Type::String, Dim::None, "glass", "Material being calibrated."),
+      k("wall_material", Type::String, Dim::None, "vessel", "Material of the VE2 plate."),
+      k("blade_material", Type::String, Dim::None, "blade",
+        "Blade material (its pair's V_max follows the particle's)."),
+      k("target_ve1", Type::Real, Dim::Angle, "21.5deg", "VE1 target angle of repose.", 0, 1.6),
+      k("target_ve2", Type::Real, Dim::Angle, "21.5deg", "VE2 target angle of repose.", 0, 1.6),
+      k("tolerance", Type::Real, Dim::Angle, "1deg", "Angle tolerance of stages 1 and 2.", 0, 1),
+      k("mu_pp_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pp: low end.", 0, 10),
+      k("mu_pp_hi", Type::Real, Dim::None, "0.8", "Bracket of mu_pp: high end.", 0, 10),
+      k("mu_pv_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pv: low end.", 0, 10),
+      k("mu_pv_hi", Type::Real, Dim::None, "1.0", "Bracket of mu_pv: high end.", 0, 10),
+      k("mu_resolution", Type::Real, Dim::None, "0.005",
+        "Stop when the friction bracket is narrower (noise above tolerance).", 0, 1),
+      k("vmax_lo", Type::Real, Dim::Velocity, "5mm/s", "Bracket of V_max: low end.", 0),
+      k("vmax_hi", Type::Real, Dim::Velocity, "80mm/s", "Bracket of V_max: high end.", 0),
+      k("energy_tolerance", Type::Real, Dim::None, "0.1",
+        "V_max stage: relative tolerance on the cumulative flow energy.", 0, 10),
+      k("replicates", Type::Integer, Dim::None, "2", "Runs per trial (shifted beds).", 1, 100),
+      k("max_evaluations", Type::Integer, Dim::None, "8",
+        "Trials per stage, bracket ends included.", 2, 100),
+      k("bed", Type::String, Dim::None, "bed",
+        "[insert.NAME] of the dropped bed whose base is shifted between replicates."),
+      k("replicate_shift", Type::Real, Dim::Length, "1mm",
+        "Largest sideways shift of the bed between replicates.", 0),
+      k("avatar", Type::String, Dim::None, "avatar.ini",
+        "Avatar material file to write, relative to the output dir unless absolute."),
+  };
+  auto& out = s.section("output");
+  out.help = "Where the study writes trials.csv, calibration.json, the avatar and trial runs.";
+  out.keys = {k("dir", Type::String, Dim::None, "results/calibrate", "Study directory.")};
+  return s;
+}
+
+std::string num(double v) {
+  return fmt::format("{:.6g}", v);
+}
+
+struct Study {
+  Study(const config::Config& c, const scenarios::RunContext& x) : cfg(c), ctx(x) {}
+  const config::Config& cfg;
+  const scenarios::RunContext& ctx;
+  bool root = false;
+  std::filesystem::path dir;
+  std::unique_ptr<TrialLog> log;
+  int trial = 0;
+  std::string pm, wm, bm; // particle, wall, blade material names
+
+  config::Config load(const std::string& path, const std::vector<std::string>& overrides,
+                      const std::string& scenario) const {
+    config::Config c = config::load(path, overrides, &scenarios::schema_of, ctx.comm);
+    if (c.scenario() != scenario)
+      throw InputError(path + ": the calibration needs a '" + scenario + "' config, not '" +
+                       c.scenario() + "'");
+    return c;
+  }
+
+  // Sideways shift of replicate r (0: none); the same on every rank (seeded by r only).
+  Vec3 shift(int r) const {
+    if (r == 0) return {};
+    std::mt19937_64 rng(1000003ULL * static_cast<unsigned long long>(r));
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double s = cfg.real("calibrate", "replicate_shift");
+    const double a = u(rng), b = u(rng);
+    return {a * s, b * s, 0.0};
+  }
+
+  // One repose trial: `replicates` pile runs of `path` with the frictions given.
+  Evaluation repose_trial(const std::string& stage, const std::string& path, double mu_pp,
+                          double mu_pv, double x) {
+    ++trial;
+    const int reps = static_cast<int>(cfg.integer("calibrate", "replicates"));
+    const std::string bed = cfg.string("calibrate", "bed");
+    std::vector<double> angles;
+    for (int r = 0; r < reps; ++r) {
+      const std::string run_dir =
+          (dir / "trials" / fmt::format("{}-{:02d}-r{}", stage, trial, r)).string();
+      std::vector<std::string> ov = {
+          fmt::format("contact.{}.{}.friction={}", pm, pm, num(mu_pp)),
+          fmt::format("contact.{}.{}.friction={}", pm, wm, num(mu_pv)),
+          "output.dir=" + run_dir,
+      };
+      const config::Config probe = load(path, ov, "pile");
+      if (!bed.empty() && r > 0) {
+        if (!probe.has_section("insert." + bed))
+          throw InputError(path + ": no [insert." + bed +
+                           "] to shift between replicates "
+                           "(set calibrate.bed)");
+        const Vec3 base = probe.vec3("insert." + bed, "base") + shift(r);
+        ov.push_back(
+            fmt::format("insert.{}.base={}, {}, {}", bed, num(base.x), num(base.y), num(base.z)));
+      }
+      const config::Config c = r > 0 ? load(path, ov, "pile") : probe;
+      scenarios::RunContext sub = ctx;
+      sub.quiet = true;
+      const scenarios::PileOutcome o = scenarios::pile_experiment(c, sub);
+      if (!o.repose.valid)
+        throw RunError(fmt::format("{} trial {} replicate {}: no pile to measure ({} settled "
+                                   "particles); see {}",
+                                   stage, trial, r, o.repose.particles, run_dir));
+      angles.push_back(o.repose.angle_deg);
+      log->row({stage, std::to_string(trial), std::to_string(r), num(mu_pp), num(mu_pv),
+                num(c.real("contact." + pm + "." + pm, "v_max")), num(o.repose.angle_deg),
+                num(o.repose.std_deg), "deg", std::to_string(o.repose.particles),
+                fmt::format("{:.1f}", o.wall_seconds), run_dir});
+    }
+    Evaluation e = summarize(x, angles);
+    if (root && !ctx.quiet)
+      std::printf("pstac: %s trial %d: mu = %.4f -> angle %.2f +- %.2f deg (%d replicates)\n",
+                  stage.c_str(), trial, x, e.mean, e.stderr_mean, reps);
+    std::fflush(stdout);
+    return e;
+  }
+
+  SearchResult stage(const std::string& name, double lo, double hi, double target, double tol,
+                     double res, const std::function<Evaluation(double)>& eval) {
+    SearchSettings s;
+    s.lo = lo;
+    s.hi = hi;
+    s.target = target;
+    s.tolerance = tol;
+    s.x_resolution = res;
+    s.max_evaluations = static_cast<int>(cfg.integer("calibrate", "max_evaluations"));
+    if (root && !ctx.quiet)
+      std::printf("pstac: stage %s: target %.4g, tolerance %.3g, bracket [%.4g, %.4g]\n",
+                  name.c_str(), target, tol, lo, hi);
+    SearchResult r = bracket_search(s, eval);
+    if (root && !ctx.quiet)
+      std::printf("pstac: stage %s %s: %s; best %.5g -> %.4g\n", name.c_str(),
+                  r.converged ? "converged" : "FAILED", r.message.c_str(), r.x, r.best.mean);
+    return r;
+  }
+};
+
+nlohmann::json stage_json(const SearchResult& r, double target, double tol) {
+  nlohmann::json j;
+  j["converged"] = r.converged;
+  j["value"] = r.x;
+  j["response"] = r.best.mean;
+  j["response_stderr"] = r.best.stderr_mean;
+  j["target"] = target;
+  j["tolerance"] = tol;
+  j["evaluations"] = r.history.size();
+  j["message"] = r.message;
+  return j;
+}
+
+int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  int rank = 0;
+  MPI_Comm_rank(ctx.comm, &rank);
+  Study st(cfg, ctx);
+  st.root = rank == 0;
+  st.dir = cfg.string("output", "dir");
+  st.pm = cfg.string("calibrate", "particle_material");
+  st.wm = cfg.string("calibrate", "wall_material");
+  st.bm = cfg.string("calibrate", "blade_material");
+  if (st.root) std::filesystem::create_directories(st.dir / "trials");
+  MPI_Barrier(ctx.comm);
+  if (st.root) io::write_text_atomic(st.dir / "config.ini", cfg.effective_ini());
+  st.log = std::make_unique<TrialLog>(
+      st.dir / "trials.csv",
+      std::vector<std::string>{"stage", "trial", "replicate", "mu_pp", "mu_pv", "v_max [m/s]",
+                               "response", "response_spread", "response_unit", "particles",
+                               "wall_time [s]", "run_dir"},
+      st.root);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double deg = M_PI / 180.0;
+  const double tol = cfg.real("calibrate", "tolerance") / deg;
+  const double res = cfg.real("calibrate", "mu_resolution");
+  const std::string ve1 = cfg.string("calibrate", "ve1"), ve2 = cfg.string("calibrate", "ve2");
+  // VE1 never touches the plate material, so mu_pv there is the base config's: read it.
+  const config::Config base2 = st.load(ve2, {}, "pile");
+  const double mu_pv0 = base2.real("contact." + st.pm + "." + st.wm, "friction");
+
+  const double t1 = cfg.real("calibrate", "target_ve1") / deg;
+  const SearchResult s1 =
+      st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"), cfg.real("calibrate", "mu_pp_hi"), t1, tol,
+               res, [&](double mu) { return st.repose_trial("ve1", ve1, mu, mu_pv0, mu); });
+  nlohmann::json summary;
+  summary["study"] = "calibrate";
+  summary["stages"]["mu_pp"] = stage_json(s1, t1, tol);
+  const double mu_pp = s1.x;
+
+  const double t2 = cfg.real("calibrate", "target_ve2") / deg;
+  SearchResult s2;
+  if (s1.converged)
+    s2 = st.stage("ve2", cfg.real("calibrate", "mu_pv_lo"), cfg.real("calibrate", "mu_pv_hi"), t2,
+                  tol, res, [&](double mu) { return st.repose_trial("ve2", ve2, mu_pp, mu, mu); });
+  summary["stages"]["mu_pv"] = stage_json(s2, t2, tol);
+  const double mu_pv = s1.converged ? s2.x : mu_pv0;
+
+  // Stage 3: V_max of every pair of the particle material from the flow energy.
+  const std::string rheo =
+      cfg.has("calibrate", "rheometer") ? cfg.string("calibrate", "rheometer") : "";
+  SearchResult s3;
+  double vmax = base2.real("contact." + st.pm + "." + st.pm, "v_max");
+  std::unique_ptr<config::Config> rheo_cfg;
+  if (!rheo.empty() && s1.converged && s2.converged) {
+    if (!cfg.has("calibrate", "measured_energy"))
+      throw InputError(cfg.source_file() + ": [calibrate] rheometer needs measured_energy");
+    const io::MeasuredData meas =
+        io::read_measured_data(cfg.string("calibrate", "measured_energy"));
+    const double etol = cfg.real("calibrate", "energy_tolerance");
+    double target = 0.0;
+    s3 = st.stage("vmax", cfg.real("calibrate", "vmax_lo"), cfg.real("calibrate", "vmax_hi"), 0.0,
+                  etol, 0.0, [&](double v) {
+                    ++st.trial;
+                    const std::string run_dir =
+                        (st.dir / "trials" / fmt::format("vmax-{:02d}-r0", st.trial)).string();
+                    std::vector<std::string> ov = {
+                        fmt::format("contact.{}.{}.friction={}", st.pm, st.pm, num(mu_pp)),
+                        fmt::format("contact.{}.{}.friction={}", st.pm, st.wm, num(mu_pv)),
+                        "output.dir=" + run_dir};
+                    for (const std::string& other : {st.pm, st.wm, st.bm})
+                      ov.push_back(fmt::format("contact.{}.{}.v_max={}", st.pm, other, num(v)));
+                    const config::Config c = st.load(rheo, ov, "rheometer");
+                    scenarios::RunContext sub = ctx;
+                    sub.quiet = true;
+                    const scenarios::RheometerOutcome o = scenarios::rheometer_experiment(c, sub);
+                    const EnergyMatch m = match_energy(o, meas);
+                    target = m.measured;
+                    // The search runs on the relative misfit: 0 is the target.
+                    const double misfit = m.simulated / m.measured - 1.0;
+                    st.log->row({"vmax", std::to_string(st.trial), "0", num(mu_pp), num(mu_pv),
+                                 num(v), num(m.simulated), num(m.measured), "J",
+                                 std::to_string(o.height.size()),
+                                 fmt::format("{:.1f}", o.wall_seconds), run_dir});
+                    if (st.root && !ctx.quiet)
+                      std::printf("pstac: vmax trial %d: V_max = %.4g m/s -> flow energy %.4g mJ "
+                                  "(measured %.4g mJ at the same depth, misfit %+.1f %%)\n",
+                                  st.trial, v, m.simulated * 1e3, m.measured * 1e3, 100 * misfit);
+                    std::fflush(stdout);
+                    return summarize(v, {misfit});
+                  });
+    summary["stages"]["v_max"] = stage_json(s3, 0.0, etol);
+    summary["stages"]["v_max"]["measured_energy_J"] = target;
+    if (s3.converged) vmax = s3.x;
+    rheo_cfg = std::make_unique<config::Config>(st.load(rheo, {}, "rheometer"));
+  }
+
+  const bool ok = s1.converged && s2.converged && (rheo.empty() || s3.converged);
+  summary["converged"] = ok;
+  summary["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The avatar: materials and pairs of the base configs with the calibrated values.
+  Replacements rep;
+  rep["contact." + st.pm + "." + st.pm]["friction"] = num(mu_pp);
+  rep["contact." + st.pm + "." + st.wm]["friction"] = num(mu_pv);
+  if (!rheo.empty() && s3.converged)
+    for (const std::string& other : {st.pm, st.wm, st.bm})
+      rep["contact." + st.pm + "." + other]["v_max"] = fmt::format("{:.6g}mm/s", vmax * 1e3);
+  const config::Config base1 = st.load(ve1, {}, "pile");
+  std::vector<const config::Config*> sources = {&base2, &base1};
+  if (rheo_cfg) sources.push_back(rheo_cfg.get());
+  std::vector<std::string> notes = {
+      "Virtual avatar of '" + st.pm + "' written by pstac's calibration study (" +
+          cfg.source_file() + ").",
+      fmt::format("mu_pp = {} from VE1 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}", num(mu_pp),
+                  s1.best.mean, t1, tol, s1.converged ? "" : " NOT CONVERGED"),
+      fmt::format("mu_pv = {} from VE2 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}", num(mu_pv),
+                  s2.best.mean, t2, tol, s2.converged ? "" : " NOT CONVERGED"),
+      rheo.empty() ? std::string("V_max not calibrated (no rheometer stage): base value kept.")
+                   : fmt::format("V_max = {:.4g} mm/s from the flow energy{}", vmax * 1e3,
+                                 s3.converged ? "" : " NOT CONVERGED"),
+      "Trials: trials.csv beside this file's study directory; include it with 'include = FILE'."};
+  std::filesystem::path avatar = cfg.string("calibrate", "avatar");
+  if (avatar.is_relative()) avatar = st.dir / avatar;
+  summary["avatar"] = avatar.string();
+  summary["mu_pp"] = mu_pp;
+  summary["mu_pv"] = mu_pv;
+  summary["v_max_m_per_s"] = vmax;
+  if (st.root) {
+    io::write_text_atomic(avatar, avatar_ini(sources, rep, notes));
+    io::write_json_atomic(st.dir / "calibration.json", summary);
+    if (!ctx.quiet) {
+      std::printf("pstac: calibration %s: mu_pp = %s, mu_pv = %s, V_max = %.4g mm/s\n",
+                  ok ? "converged" : "did NOT converge", num(mu_pp).c_str(), num(mu_pv).c_str(),
+                  vmax * 1e3);
+      std::printf("pstac: avatar %s, trials %s\n", avatar.c_str(), (st.dir / "trials.csv").c_str());
+    }
+    if (!ctx.quiet)
+      std::printf("pstac: plot the trial history with: /usr/bin/python3 "
+                  "scripts/plot_calibration.py %s\n",
+                  st.dir.c_str());
+  }
+  return ok ? 0 : 3;
+}
+
+} // namespace
+
+const config::Schema& calibration_schema() {
+  static const config::Schema schema = make_schema();
+  return schema;
+}
+
+int calibration_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  return run(cfg, ctx);
+}
+
+} // namespace pstac::studies

@@ -1,0 +1,24 @@
+# Calibration of the 2 mm glass-bead avatar (see README.md): the whole study on 2 ranks with
+# the reduced VE beds (label validation), and at full size (label long, not run by CI).
+if(NOT DEFINED PSTAC_MPIEXEC)
+  set(PSTAC_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
+endif()
+if(NOT DEFINED PSTAC_TEST_ENV)
+  set(PSTAC_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                     OMPI_MCA_rmaps_base_oversubscribe=1 PSTAC_PYTHON=/usr/bin/python3)
+endif()
+
+if(TARGET pstac)
+  add_test(NAME validation/glass_calibration
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reduced reduced)
+  set_tests_properties(validation/glass_calibration PROPERTIES LABELS validation TIMEOUT 900
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+                       FAIL_REGULAR_EXPRESSION "FAIL ")
+  add_test(NAME validation/glass_calibration_full
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/full full)
+  set_tests_properties(validation/glass_calibration_full PROPERTIES LABELS long TIMEOUT 14400
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+                       FAIL_REGULAR_EXPRESSION "FAIL ")
+endif()
