@@ -119,7 +119,8 @@ void check_pairs(const DemSetup& setup, const std::vector<int>& body_materials) 
 
 struct Bins {
   double t0 = 0.0, width = 0.0;
-  std::vector<double> fz, tz, work, dt; // integrals over each bin (this rank, then summed)
+  std::vector<double> fz, tz, work; // integrals over each bin (this rank, then summed)
+  std::vector<double> dt;           // time each bin covers
   void add(double t_mid, double f, double tq, double w, double dt_step) {
     const long b = static_cast<long>(std::floor((t_mid - t0) / width));
     if (b < 0) return;
@@ -138,7 +139,10 @@ struct Bins {
   void reduce(MPI_Comm comm) {
     long n = static_cast<long>(fz.size()), nmax = 0;
     MPI_Allreduce(&n, &nmax, 1, MPI_LONG, MPI_MAX, comm);
-    for (auto* v : {&fz, &tz, &work, &dt}) {
+    // Every rank steps the same times: the bin durations are the same everywhere and are not
+    // summed; the force, torque and work integrals are.
+    dt.resize(static_cast<std::size_t>(nmax));
+    for (auto* v : {&fz, &tz, &work}) {
       v->resize(static_cast<std::size_t>(nmax));
       MPI_Allreduce(MPI_IN_PLACE, v->data(), static_cast<int>(nmax), MPI_DOUBLE, MPI_SUM, comm);
     }
