@@ -3,6 +3,7 @@
 #include "scenarios/pile.hpp"
 #include "scenarios/rheometer.hpp"
 #include "studies/calibration.hpp"
+#include "studies/fill_height.hpp"
 
 namespace pstac::scenarios {
 
@@ -15,6 +16,8 @@ const std::vector<ScenarioInfo>& all() {
       // Studies run the scenarios above in-process (src/studies/).
       {"calibrate", "study: mu_pp (VE1), mu_pv (VE2) and V_max (rheometer) of a virtual avatar",
        &studies::calibration_schema, &studies::calibration_run},
+      {"fill_height", "study: rheometer at several fill heights, dE/dh line fits and N-RMS errors",
+       &studies::fill_height_schema, &studies::fill_height_run},
   };
   return list;
 }

@@ -61,6 +61,9 @@ config::Schema make_schema() {
       k("mu_pp_hi", Type::Real, Dim::None, "0.8", "Bracket of mu_pp: high end.", 0, 10),
       k("mu_pv_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pv: low end.", 0, 10),
       k("mu_pv_hi", Type::Real, Dim::None, "1.0", "Bracket of mu_pv: high end.", 0, 10),
+      k("mu_pp", Type::Real, Dim::None, "0",
+        "Fixed mu_pp: > 0 skips the VE1 stage (e.g. to calibrate V_max alone).", 0, 10),
+      k("mu_pv", Type::Real, Dim::None, "0", "Fixed mu_pv: > 0 skips the VE2 stage.", 0, 10),
       k("mu_resolution", Type::Real, Dim::None, "0.005",
         "Stop when the friction bracket is narrower (noise above tolerance).", 0, 1),
       k("vmax_lo", Type::Real, Dim::Velocity, "5mm/s", "Bracket of V_max: low end.", 0),
@@ -224,9 +227,20 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   const double mu_pv0 = base2.real("contact." + st.pm + "." + st.wm, "friction");
 
   const double t1 = cfg.real("calibrate", "target_ve1") / deg;
+  // A stage given a fixed value is not run; it counts as converged at that value.
+  auto fixed = [](double value) {
+    SearchResult r;
+    r.converged = true;
+    r.x = value;
+    r.message = "fixed in the study config, not calibrated";
+    return r;
+  };
   const SearchResult s1 =
-      st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"), cfg.real("calibrate", "mu_pp_hi"), t1, tol,
-               res, [&](double mu) { return st.repose_trial("ve1", ve1, mu, mu_pv0, mu); });
+      cfg.real("calibrate", "mu_pp") > 0.0
+          ? fixed(cfg.real("calibrate", "mu_pp"))
+          : st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"), cfg.real("calibrate", "mu_pp_hi"),
+                     t1, tol, res,
+                     [&](double mu) { return st.repose_trial("ve1", ve1, mu, mu_pv0, mu); });
   nlohmann::json summary;
   summary["study"] = "calibrate";
   summary["stages"]["mu_pp"] = stage_json(s1, t1, tol);
@@ -234,7 +248,9 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
 
   const double t2 = cfg.real("calibrate", "target_ve2") / deg;
   SearchResult s2;
-  if (s1.converged)
+  if (cfg.real("calibrate", "mu_pv") > 0.0)
+    s2 = fixed(cfg.real("calibrate", "mu_pv"));
+  else if (s1.converged)
     s2 = st.stage("ve2", cfg.real("calibrate", "mu_pv_lo"), cfg.real("calibrate", "mu_pv_hi"), t2,
                   tol, res, [&](double mu) { return st.repose_trial("ve2", ve2, mu_pp, mu, mu); });
   summary["stages"]["mu_pv"] = stage_json(s2, t2, tol);
@@ -306,10 +322,14 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   std::vector<std::string> notes = {
       "Virtual avatar of '" + st.pm + "' written by pstac's calibration study (" +
           cfg.source_file() + ").",
-      fmt::format("mu_pp = {} from VE1 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}", num(mu_pp),
-                  s1.best.mean, t1, tol, s1.converged ? "" : " NOT CONVERGED"),
-      fmt::format("mu_pv = {} from VE2 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}", num(mu_pv),
-                  s2.best.mean, t2, tol, s2.converged ? "" : " NOT CONVERGED"),
+      s1.history.empty()
+          ? fmt::format("mu_pp = {}: fixed in the study config, not calibrated", num(mu_pp))
+          : fmt::format("mu_pp = {} from VE1 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}",
+                        num(mu_pp), s1.best.mean, t1, tol, s1.converged ? "" : " NOT CONVERGED"),
+      s2.history.empty()
+          ? fmt::format("mu_pv = {}: fixed in the study config, not calibrated", num(mu_pv))
+          : fmt::format("mu_pv = {} from VE2 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}",
+                        num(mu_pv), s2.best.mean, t2, tol, s2.converged ? "" : " NOT CONVERGED"),
       rheo.empty() ? std::string("V_max not calibrated (no rheometer stage): base value kept.")
                    : fmt::format("V_max = {:.4g} mm/s from the flow energy{}", vmax * 1e3,
                                  s3.converged ? "" : " NOT CONVERGED"),

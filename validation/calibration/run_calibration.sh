@@ -11,7 +11,8 @@ cd "$work"
 args=(--set output.dir=study)
 if [[ $size == full ]]; then
   # The thesis' 8000-bead beds, three replicates per trial.
-  args+=(--set calibrate.ve1=calibration/glass-ve1.ini --set calibrate.ve2=calibration/glass-ve2.ini
+  args+=(--set calibrate.ve1="$src/config/calibration/glass-ve1.ini"
+         --set calibrate.ve2="$src/config/calibration/glass-ve2.ini"
          --set calibrate.replicates=3 --set calibrate.max_evaluations=10)
 fi
 status=0
