@@ -29,6 +29,26 @@ if(TARGET pstac)
   set_tests_properties("cli/rheometer_rank_independence" PROPERTIES LABELS mpi TIMEOUT 900
                        FAIL_REGULAR_EXPRESSION "FAIL "
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # The fill-height study end to end with two tiny fills.
+  add_test(NAME "cli/fill_height_study"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_fill_height.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fill_height)
+  set_tests_properties("cli/fill_height_study" PROPERTIES LABELS mpi TIMEOUT 900
+                       FAIL_REGULAR_EXPRESSION "FAIL "
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # Full-size case 1 and its fill-height study (not run by CI; wall times in docs/calibration.md).
+  add_test(NAME "long/rheometer_glass_beads"
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR}/config/rheometer-glass-beads.ini --quiet
+                   --set output.dir=${CMAKE_CURRENT_BINARY_DIR}/long_rheometer_glass)
+  set_tests_properties("long/rheometer_glass_beads" PROPERTIES LABELS long TIMEOUT 14400
+                       ENVIRONMENT "${PSTAC_TEST_ENV}")
+  add_test(NAME "long/fill_height_glass_beads"
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -n 2 $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR}/config/fill-height-glass-beads.ini --quiet
+                   --set output.dir=${CMAKE_CURRENT_BINARY_DIR}/long_fill_height_glass)
+  set_tests_properties("long/fill_height_glass_beads" PROPERTIES LABELS long TIMEOUT 28800
+                       ENVIRONMENT "${PSTAC_TEST_ENV}")
   # docs/config-reference.md is generated from the schemas and must be kept current.
   add_test(NAME "cli/config_reference_current"
            COMMAND bash -c "$<TARGET_FILE:pstac> --write-config-reference ref.md && diff -u ${PROJECT_SOURCE_DIR}/docs/config-reference.md ref.md"
