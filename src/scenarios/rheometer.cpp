@@ -299,7 +299,11 @@ RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
 
   summary.set("scenario", "rheometer");
   summary.set("ranks", nranks);
-  summary.set("particles", solver.particles.size());
+  // Owned particles summed over ranks: the local store may also hold copies of other ranks'.
+  long owned = static_cast<long>(solver.owned_indices().size()), total = 0;
+  MPI_Allreduce(&owned, &total, 1, MPI_LONG, MPI_SUM, ctx.comm);
+  summary.set("particles", total);
+  summary.set("time_step_s", dt);
   summary.set("bed.surface_m", surface);
   summary.set("blade.radius_m", blade_radius);
   summary.set("blade.tip_speed_m_per_s", tip);

@@ -41,12 +41,16 @@ g_err = max(abs(r[4] - (r[3] / (R * math.tan(abs(al))) + r[2])) for r in b)
 gmax = max(abs(r[4]) for r in b)
 ok_g = g_err <= 1e-9 * gmax
 print(("PASS" if ok_g else "FAIL"), f" eq. 6.5 on every row: largest |dE/dh - (T/(R tan a) + F)| = {g_err:.3g} J/m")
-# Energy = sum of gradient x height step (bins of equal time, so equal descent).
+# Energy = sum of gradient x height step: bins of equal time, so of equal descent, except the
+# last one, which the test's end cuts short; compare up to the row before it. A bin holds a
+# whole number of steps, so its duration differs from the sample interval by up to one step:
+# the bound on the difference is dt / interval (0.6 % here).
 e = 0.0
 dh = abs(b[1][1] - b[0][1])
-for r in b:
+for r in b[:-1]:
     e += r[4] * dh
-ok_e = abs(e - b[-1][5]) <= 0.02 * b[-1][5]
-print(("PASS" if ok_e else "FAIL"), f" cumulative energy {b[-1][5]*1e3:.4g} mJ vs sum of dE/dh dh {e*1e3:.4g} mJ (2 %)")
+bound = s["time_step_s"] / (b[1][0] - b[0][0]) if "time_step_s" in s else 0.0
+ok_e = bound > 0 and abs(e - b[-2][5]) <= bound * b[-2][5]
+print(("PASS" if ok_e else "FAIL"), f" cumulative energy {b[-2][5]*1e3:.6g} mJ vs sum of dE/dh dh {e*1e3:.6g} mJ (bound dt/interval = {100*bound:.2f} %)")
 raise SystemExit(0 if (ok and ok_f and ok_t and ok_g and ok_e) else 1)
 PY
