@@ -8,7 +8,9 @@ py=${PSTAC_PYTHON:-/usr/bin/python3}
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
+# The default test run keeps one replicate per trial (its time budget); the config has 2.
 args=(--set output.dir=study)
+[[ $size == reduced ]] && args+=(--set calibrate.replicates=1)
 if [[ $size == full ]]; then
   # The thesis' 8000-bead beds, three replicates per trial.
   args+=(--set calibrate.ve1="$src/config/calibration/glass-ve1.ini"
