@@ -333,7 +333,7 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
       rheo.empty() ? std::string("V_max not calibrated (no rheometer stage): base value kept.")
                    : fmt::format("V_max = {:.4g} mm/s from the flow energy{}", vmax * 1e3,
                                  s3.converged ? "" : " NOT CONVERGED"),
-      "Trials: trials.csv beside this file's study directory; include it with 'include = FILE'."};
+      "Every trial: trials.csv in the study directory. Use: 'include = FILE' in a config."};
   std::filesystem::path avatar = cfg.string("calibrate", "avatar");
   if (avatar.is_relative()) avatar = st.dir / avatar;
   summary["avatar"] = avatar.string();
