@@ -81,13 +81,15 @@ config::Schema make_schema() {
 }
 
 // Bed surface on every rank: a high quantile of the particle tops near the axis, so a few
-// particles thrown up by the blade or the fill do not count.
-double bed_surface(const dem::Solver& solver, double bore_radius, double quantile) {
+// particles thrown up by the blade or the fill do not count. Particles above `below` (the
+// blade's lowest point) are left out: after conditioning some ride on the blade.
+double bed_surface(const dem::Solver& solver, double bore_radius, double quantile, double below) {
   const dem::GatheredParticles P = dem::gather_owned(solver, 0);
   std::vector<double> tops;
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.flags[i] & dem::kFixed) continue;
     if (std::hypot(P.x[i].x, P.x[i].y) > 0.8 * bore_radius) continue;
+    if (P.x[i].z + P.radius[i] > below) continue;
     tops.push_back(P.x[i].z + P.radius[i]);
   }
   double z = 0.0;
@@ -227,7 +229,7 @@ RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
   };
   const double bore = 0.5 * vs.diameter;
   const double q = cfg.real(R, "surface_fraction");
-  double surface = bed_surface(solver, bore, q);
+  double surface = bed_surface(solver, bore, q, blade_bottom(solver.time));
   summary.set("bed.surface_after_fill_m", surface);
   if (!(surface - end_h > 0.0))
     throw InputError(cfg.source_file() + ": the bed surface (" + std::to_string(surface * 1e3) +
@@ -240,10 +242,12 @@ RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
     const double down = travel / std::fabs(test.axial_speed);
     blade_motion->append({t1, t1 + down, test.axial_speed, -test.omega});
     blade_motion->append({t1 + down, t1 + 2 * down, -test.axial_speed, test.omega});
+    // Then straight up to the park height, out of the powder, and at rest until the phase ends.
+    const double t2 = t1 + 2 * down, rise = (park - blade_bottom(t2)) / approach;
+    blade_motion->append({t2, t2 + rise, approach, 0.0});
     const double rest = cfg.real(R, "conditioning_rest");
-    // Back up to the start height and then at rest until the phase ends.
     wall += phase("conditioning", blade_motion->end_time() - solver.time + rest);
-    surface = bed_surface(solver, bore, q);
+    surface = bed_surface(solver, bore, q, blade_bottom(solver.time));
     summary.set("bed.surface_after_conditioning_m", surface);
   }
   const double t_start = add_approach(surface);
