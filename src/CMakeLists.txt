@@ -48,3 +48,7 @@ if(PSTAC_HAVE_CUDA)
   target_link_libraries(pstac_scenarios PUBLIC pstac_cuda)
   target_compile_definitions(pstac_scenarios PRIVATE PSTAC_WITH_CUDA=1)
 endif()
+# Studies run scenarios in-process; the registry (in scenarios) lists them too, so the two
+# static libraries depend on each other (CMake repeats them on the link line).
+pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_scenarios)
+target_link_libraries(pstac_scenarios PUBLIC pstac_studies)

@@ -19,7 +19,8 @@
 namespace pstac::scenarios {
 
 DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup& setup,
-                     const io::RunDirectory& dir, io::Summary& summary) {
+                     const io::RunDirectory& dir, io::Summary& summary,
+                     const std::function<void()>& after_step) {
   dem::Solver& solver = *setup.solver;
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
@@ -55,7 +56,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
     std::printf("pstac: %s, dt = %.4g s (%.4g of the collision time %.4g s), %ld steps to "
                 "t = %.4g s, output in %s\n",
                 cfg.scenario().c_str(), dt, dt / setup.collision_time, setup.collision_time,
-                total_steps, duration, dir.root().c_str());
+                total_steps, solver.time + duration, dir.root().c_str());
 
   std::vector<io::Column> cols = {{"time", "s"},           {"particles", ""},
                                   {"kinetic_energy", "J"}, {"rotational_energy", "J"},
@@ -120,7 +121,11 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
       ck_interval > 0.0 ? std::max(1L, static_cast<long>(std::llround(ck_interval / dt))) : 0;
   const std::filesystem::path checkpoint = dir.root() / "checkpoint.h5";
 
-  Progress progress(root && !ctx.quiet, duration, cfg.real("output", "progress_interval"));
+  // A fresh solver runs `duration`; one that already ran (a scenario's later phase) runs
+  // `duration` more; a restart runs to `duration` counted from the original start.
+  const long end_step = restart.empty() ? solver.steps + total_steps : total_steps;
+  const double end_time = restart.empty() ? solver.time + duration : duration;
+  Progress progress(root && !ctx.quiet, end_time, cfg.real("output", "progress_interval"));
   if (restart.empty()) solver.insert_due();
   // The backend is chosen once the particles of t = 0 exist: they are uploaded to the GPU.
   device = select_backend(setup.backend, solver, ctx.comm, root && !ctx.quiet);
@@ -149,17 +154,19 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
       for (long k = 0; k < n; ++k) solver.step();
   };
   advance(1); // the first step builds lists and forces
+  if (after_step) after_step();
   double particle_steps = static_cast<double>(count());
   sample();
   snapshot();
   long repartitions = 0;
-  for (long s = solver.steps; s < total_steps;) {
+  for (long s = solver.steps; s < end_step;) {
     long n = 1;
-    if (device) {
-      n = std::min(total_steps - s, ts_every - solver.steps % ts_every);
+    if (device && !after_step) { // a per-step probe needs the state after every step
+      n = std::min(end_step - s, ts_every - solver.steps % ts_every);
       if (snap_every > 0) n = std::min(n, snap_every - solver.steps % snap_every);
     }
     advance(n);
+    if (after_step) after_step();
     s += n;
     if (!device && ck_every > 0 && solver.steps % ck_every == 0)
       io::write_checkpoint(solver, checkpoint);
