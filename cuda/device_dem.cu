@@ -429,15 +429,16 @@ void DeviceDem::run(long steps) {
   impl_->run(steps);
 }
 
-void DeviceDem::download(dem::ParticleStore& p) const {
-  Impl& m = *impl_;
-  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
-  // Buffers may be longer than n after particles were lost: copy the first n.
+namespace {
+
+// Copies slots [first, first + count) of every particle array into p (resized to count).
+template <class Impl> void copy_slots(const Impl& m, int first, int count, dem::ParticleStore& p) {
   auto get = [&](const auto& buf, auto& vec) {
     using T = typename std::remove_reference_t<decltype(vec)>::value_type;
-    vec.resize(m.n);
-    if (m.n > 0)
-      PSTAC_CUDA_CHECK(cudaMemcpy(vec.data(), buf.data(), sizeof(T) * m.n, cudaMemcpyDeviceToHost));
+    vec.resize(count);
+    if (count > 0)
+      PSTAC_CUDA_CHECK(cudaMemcpy(vec.data(), buf.data() + first, sizeof(T) * count,
+                                  cudaMemcpyDeviceToHost));
   };
   get(m.gid, p.gid);
   get(m.x, p.x);
@@ -450,6 +451,15 @@ void DeviceDem::download(dem::ParticleStore& p) const {
   get(m.inertia, p.inertia);
   get(m.material, p.material);
   get(m.flags, p.flags);
+}
+
+} // namespace
+
+void DeviceDem::download(dem::ParticleStore& p) const {
+  Impl& m = *impl_;
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+  // Buffers may be longer than n after particles were lost: copy the first n.
+  copy_slots(m, 0, m.n, p);
 }
 
 std::vector<Vec3> DeviceDem::wall_forces() const {
@@ -569,26 +579,7 @@ void DeviceDem::unpack_halo_host(const std::vector<double>& buf,
 void DeviceDem::download_ghosts(dem::ParticleStore& p) const {
   Impl& m = *impl_;
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
-  p.resize(0);
-  const int g = m.ghosts;
-  auto get = [&](const auto& buf, auto& vec) {
-    using T = typename std::remove_reference_t<decltype(vec)>::value_type;
-    vec.resize(g);
-    if (g > 0)
-      PSTAC_CUDA_CHECK(
-          cudaMemcpy(vec.data(), buf.data() + m.n, sizeof(T) * g, cudaMemcpyDeviceToHost));
-  };
-  get(m.gid, p.gid);
-  get(m.x, p.x);
-  get(m.v, p.v);
-  get(m.w, p.w);
-  get(m.f, p.f);
-  get(m.t, p.t);
-  get(m.radius, p.radius);
-  get(m.mass, p.mass);
-  get(m.inertia, p.inertia);
-  get(m.material, p.material);
-  get(m.flags, p.flags);
+  copy_slots(m, m.n, m.ghosts, p);
 }
 
 } // namespace pstac::cuda
