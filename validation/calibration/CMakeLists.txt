@@ -1,12 +1,5 @@
 # Calibration of the 2 mm glass-bead avatar (see README.md): the whole study on 2 ranks with
 # the reduced VE beds (label validation), and at full size (label long, not run by CI).
-if(NOT DEFINED PSTAC_MPIEXEC)
-  set(PSTAC_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
-endif()
-if(NOT DEFINED PSTAC_TEST_ENV)
-  set(PSTAC_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-                     OMPI_MCA_rmaps_base_oversubscribe=1 PSTAC_PYTHON=/usr/bin/python3)
-endif()
 
 if(TARGET pstac)
   add_test(NAME validation/glass_calibration

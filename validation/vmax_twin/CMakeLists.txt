@@ -1,11 +1,4 @@
 # V_max stage against synthetic twin data (see README.md); long: about 5 rheometer runs.
-if(NOT DEFINED PSTAC_MPIEXEC)
-  set(PSTAC_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
-endif()
-if(NOT DEFINED PSTAC_TEST_ENV)
-  set(PSTAC_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-                     OMPI_MCA_rmaps_base_oversubscribe=1 PSTAC_PYTHON=/usr/bin/python3)
-endif()
 if(TARGET pstac)
   add_test(NAME validation/vmax_twin
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vmax_twin.sh $<TARGET_FILE:pstac>
