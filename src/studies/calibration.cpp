@@ -39,8 +39,6 @@ config::Schema make_schema() {
   s.help = "Calibration of a virtual avatar: mu_pp (VE1), mu_pv (VE2), V_max (rheometer).";
   auto& c = s.section("calibrate");
   c.help = "Stages, targets and brackets of the calibration (thesis §6.3); see README.";
-  auto k = [](std::string n, Type t, Dim d, std::string def, std::string help, double lo = -1e300,
-              double hi = 1e300) { return config::key(n, t, d, def, help, lo, hi); };
   c.keys = {
       config::required(config::existing_file("ve1", "VE1 pile config (bed on a sheet of fixed "
                                                     "particles).")),
@@ -50,39 +48,45 @@ config::Schema make_schema() {
       config::existing_file(
           "measured_energy",
           "Measured cumulative flow energy (docs/measured-data.md), V_max stage."),
-      k("particle_material", Type::String, Dim::None, "glass", "Material being calibrated."),
-      k("wall_material", Type::String, Dim::None, "vessel", "Material of the VE2 plate."),
-      k("blade_material", Type::String, Dim::None, "blade",
-        "Blade material (its pair's V_max follows the particle's)."),
-      k("target_ve1", Type::Real, Dim::Angle, "21.5deg", "VE1 target angle of repose.", 0, 1.6),
-      k("target_ve2", Type::Real, Dim::Angle, "21.5deg", "VE2 target angle of repose.", 0, 1.6),
-      k("tolerance", Type::Real, Dim::Angle, "1deg", "Angle tolerance of stages 1 and 2.", 0, 1),
-      k("mu_pp_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pp: low end.", 0, 10),
-      k("mu_pp_hi", Type::Real, Dim::None, "0.8", "Bracket of mu_pp: high end.", 0, 10),
-      k("mu_pv_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pv: low end.", 0, 10),
-      k("mu_pv_hi", Type::Real, Dim::None, "1.0", "Bracket of mu_pv: high end.", 0, 10),
-      k("mu_pp", Type::Real, Dim::None, "0",
-        "Fixed mu_pp: > 0 skips the VE1 stage (e.g. to calibrate V_max alone).", 0, 10),
-      k("mu_pv", Type::Real, Dim::None, "0", "Fixed mu_pv: > 0 skips the VE2 stage.", 0, 10),
-      k("mu_resolution", Type::Real, Dim::None, "0.005",
-        "Stop when the friction bracket is narrower (noise above tolerance).", 0, 1),
-      k("vmax_lo", Type::Real, Dim::Velocity, "5mm/s", "Bracket of V_max: low end.", 0),
-      k("vmax_hi", Type::Real, Dim::Velocity, "80mm/s", "Bracket of V_max: high end.", 0),
-      k("energy_tolerance", Type::Real, Dim::None, "0.1",
-        "V_max stage: relative tolerance on the cumulative flow energy.", 0, 10),
-      k("replicates", Type::Integer, Dim::None, "2", "Runs per trial (shifted beds).", 1, 100),
-      k("max_evaluations", Type::Integer, Dim::None, "8",
-        "Trials per stage, bracket ends included.", 2, 100),
-      k("bed", Type::String, Dim::None, "bed",
-        "[insert.NAME] of the dropped bed whose base is shifted between replicates."),
-      k("replicate_shift", Type::Real, Dim::Length, "1mm",
-        "Largest sideways shift of the bed between replicates.", 0),
-      k("avatar", Type::String, Dim::None, "avatar.ini",
-        "Avatar material file to write, relative to the output dir unless absolute."),
+      config::key("particle_material", Type::String, Dim::None, "glass",
+                  "Material being calibrated."),
+      config::key("wall_material", Type::String, Dim::None, "vessel", "Material of the VE2 plate."),
+      config::key("blade_material", Type::String, Dim::None, "blade",
+                  "Blade material (its pair's V_max follows the particle's)."),
+      config::key("target_ve1", Type::Real, Dim::Angle, "21.5deg", "VE1 target angle of repose.", 0,
+                  1.6),
+      config::key("target_ve2", Type::Real, Dim::Angle, "21.5deg", "VE2 target angle of repose.", 0,
+                  1.6),
+      config::key("tolerance", Type::Real, Dim::Angle, "1deg", "Angle tolerance of stages 1 and 2.",
+                  0, 1),
+      config::key("mu_pp_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pp: low end.", 0, 10),
+      config::key("mu_pp_hi", Type::Real, Dim::None, "0.8", "Bracket of mu_pp: high end.", 0, 10),
+      config::key("mu_pv_lo", Type::Real, Dim::None, "0.1", "Bracket of mu_pv: low end.", 0, 10),
+      config::key("mu_pv_hi", Type::Real, Dim::None, "1.0", "Bracket of mu_pv: high end.", 0, 10),
+      config::key("mu_pp", Type::Real, Dim::None, "0",
+                  "Fixed mu_pp: > 0 skips the VE1 stage (e.g. to calibrate V_max alone).", 0, 10),
+      config::key("mu_pv", Type::Real, Dim::None, "0", "Fixed mu_pv: > 0 skips the VE2 stage.", 0,
+                  10),
+      config::key("mu_resolution", Type::Real, Dim::None, "0.005",
+                  "Stop when the friction bracket is narrower (noise above tolerance).", 0, 1),
+      config::key("vmax_lo", Type::Real, Dim::Velocity, "5mm/s", "Bracket of V_max: low end.", 0),
+      config::key("vmax_hi", Type::Real, Dim::Velocity, "80mm/s", "Bracket of V_max: high end.", 0),
+      config::key("energy_tolerance", Type::Real, Dim::None, "0.1",
+                  "V_max stage: relative tolerance on the cumulative flow energy.", 0, 10),
+      config::key("replicates", Type::Integer, Dim::None, "2", "Runs per trial (shifted beds).", 1,
+                  100),
+      config::key("max_evaluations", Type::Integer, Dim::None, "8",
+                  "Trials per stage, bracket ends included.", 2, 100),
+      config::key("bed", Type::String, Dim::None, "bed",
+                  "[insert.NAME] of the dropped bed whose base is shifted between replicates."),
+      config::key("replicate_shift", Type::Real, Dim::Length, "1mm",
+                  "Largest sideways shift of the bed between replicates.", 0),
+      config::key("avatar", Type::String, Dim::None, "avatar.ini",
+                  "Avatar material file to write, relative to the output dir unless absolute."),
   };
   auto& out = s.section("output");
   out.help = "Where the study writes trials.csv, calibration.json, the avatar and trial runs.";
-  out.keys = {k("dir", Type::String, Dim::None, "results/calibrate", "Study directory.")};
+  out.keys = {config::key("dir", Type::String, Dim::None, "results/calibrate", "Study directory.")};
   return s;
 }
 
