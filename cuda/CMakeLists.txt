@@ -1,6 +1,7 @@
 # CUDA backend: kernels and launchers. Physics comes from the same PSTAC_HD headers as the CPU
 # path (src/dem/contact/*.hpp); nothing here writes a contact formula again.
-file(GLOB cuda_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cu)
+file(GLOB cuda_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cu
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(pstac_cuda STATIC ${cuda_srcs})
 target_include_directories(pstac_cuda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(pstac_cuda PUBLIC CUDA::cudart pstac_dem)

@@ -4,6 +4,7 @@
 #include "cuda_check.hpp"
 #include "device_buffer.hpp"
 #include "device_dem.hpp"
+#include "device_dem_impl.hpp"
 #include "halo.hpp"
 #include "kernels.hpp"
 
@@ -24,10 +25,6 @@ namespace {
 // launches per rebuild.
 constexpr int kBatch = 32;
 
-struct Vec3Sum {
-  __host__ __device__ Vec3 operator()(const Vec3& a, const Vec3& b) const { return a + b; }
-};
-
 __global__ void count_valid_kernel(const std::int32_t* key, int n, int cells, int* valid) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
@@ -35,312 +32,180 @@ __global__ void count_valid_kernel(const std::int32_t* key, int n, int cells, in
   if (i == 0 && key[0] >= cells) *valid = 0;
 }
 
-struct ListBuffers {
-  int stride = 0, capacity = 0;
-  DeviceBuffer<std::int32_t> count, idx;
-  DeviceBuffer<Vec3> hist_t, hist_r;
-  DeviceBuffer<std::uint64_t> touch;
-  NeighborView view() {
-    NeighborView v;
-    v.stride = stride;
-    v.capacity = capacity;
-    v.count = count.data();
-    v.idx = idx.data();
-    v.hist_t = hist_t.data();
-    v.hist_r = hist_r.data();
-    v.touch = touch.data();
-    return v;
-  }
-};
+using detail::Vec3Sum;
 
 } // namespace
 
-struct DeviceDem::Impl {
-  StepParams sp;
-  DeviceSettings settings;
-  std::vector<dem::PairParams> pairs;
-  int n = 0, ghosts = 0;
-  double rmax = 0.0;
-  cudaStream_t stream = nullptr;
+void DeviceDem::Impl::rebuild() {
+  const int cells = grid.cells();
+  keys.resize(n);
+  keys_sorted.resize(n);
+  values.resize(n);
+  order.resize(n);
+  launch_cell_keys(pview(n), sp, grid, keys.data(), values.data(), stream);
+  int end_bit = 1;
+  while ((1LL << end_bit) <= cells) ++end_bit;
+  std::size_t bytes = 0;
+  PSTAC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keys.data(), keys_sorted.data(),
+                                                   values.data(), order.data(), n, 0, end_bit,
+                                                   stream));
+  cub_temp.resize(bytes);
+  PSTAC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(cub_temp.data(), bytes, keys.data(),
+                                                   keys_sorted.data(), values.data(), order.data(),
+                                                   n, 0, end_bit, stream));
+  n_valid.resize(1);
+  PSTAC_CUDA_CHECK(cudaMemsetAsync(n_valid.data(), 0, sizeof(int), stream));
+  if (n > 0)
+    count_valid_kernel<<<blocks_for(n), kBlock, 0, stream>>>(keys_sorted.data(), n, cells,
+                                                             n_valid.data());
+  PSTAC_CUDA_CHECK(cudaGetLastError());
+  int valid = 0;
+  PSTAC_CUDA_CHECK(
+      cudaMemcpyAsync(&valid, n_valid.data(), sizeof(int), cudaMemcpyDeviceToHost, stream));
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+  const int old_n = n;
 
-  DeviceBuffer<std::int64_t> gid, gid_old;
-  DeviceBuffer<Vec3> x, v, w, f, t, x_build;
-  DeviceBuffer<double> radius, mass, inertia;
-  DeviceBuffer<std::int32_t> material;
-  DeviceBuffer<std::uint32_t> flags;
-
-  // Scratch of the rebuild.
-  DeviceBuffer<std::int32_t> keys, keys_sorted, values, order, cell_start, cell_end;
-  DeviceBuffer<unsigned char> cub_temp;
-  DeviceBuffer<int> n_valid;
-  DeviceBuffer<Vec3> tmp_vec;
-  DeviceBuffer<double> tmp_dbl;
-  DeviceBuffer<std::int32_t> tmp_i32;
-  DeviceBuffer<std::uint32_t> tmp_u32;
-
-  ListBuffers list, list_old;
-  bool have_list = false;
-
-  int n_walls = 0;
-  DeviceBuffer<dem::Wall> walls;
-  DeviceBuffer<Vec3> wall_hist_t, wall_hist_r, wall_force;
-  DeviceBuffer<std::uint32_t> wall_touch;
-  bool walls_move = false;
-
-  DeviceBuffer<DeviceFlags> flags_dev;
-  DeviceFlags* flags_host = nullptr; // pinned
-
-  GridView grid;
-  DeviceStats stats;
-  bool forces_valid = false;
-  long since_build = 0;
-
-  ParticleView pview(int owned) {
-    ParticleView p;
-    p.n = owned;
-    p.n_total = n + ghosts;
-    p.gid = gid.data();
-    p.x = x.data();
-    p.v = v.data();
-    p.w = w.data();
-    p.f = f.data();
-    p.t = t.data();
-    p.radius = radius.data();
-    p.mass = mass.data();
-    p.inertia = inertia.data();
-    p.material = material.data();
-    p.flags = flags.data();
-    return p;
-  }
-  WallView wview() {
-    WallView wv;
-    wv.n_walls = n_walls;
-    wv.walls = walls.data();
-    wv.hist_t = wall_hist_t.data();
-    wv.hist_r = wall_hist_r.data();
-    wv.touch = wall_touch.data();
-    wv.force_out = wall_force.data();
-    return wv;
-  }
-
-  void setup_grid() {
-    const double min_cell = 2.0 * rmax + settings.skin;
-    const Vec3 L = sp.domain.length();
-    const double len[3] = {L.x, L.y, L.z};
-    double inv[3];
-    for (int a = 0; a < 3; ++a) {
-      grid.n[a] = std::max(1, static_cast<int>(std::floor(len[a] / (min_cell > 0 ? min_cell : 1))));
-      grid.n[a] = std::min(grid.n[a], 1024);
-      inv[a] = grid.n[a] / len[a];
-      grid.periodic[a] = sp.domain.periodic[a];
-    }
-    grid.lo = sp.domain.lo;
-    grid.inv_size = {inv[0], inv[1], inv[2]};
-  }
-
-  template <class T> void permute(DeviceBuffer<T>& a, DeviceBuffer<T>& tmp, int count) {
-    tmp.resize(a.size());
-    launch_gather(a.data(), tmp.data(), order.data(), count, stream);
-    a.swap(tmp);
-  }
-
-  void rebuild() {
-    const int cells = grid.cells();
-    keys.resize(n);
-    keys_sorted.resize(n);
-    values.resize(n);
-    order.resize(n);
-    launch_cell_keys(pview(n), sp, grid, keys.data(), values.data(), stream);
-    int end_bit = 1;
-    while ((1LL << end_bit) <= cells) ++end_bit;
-    std::size_t bytes = 0;
-    PSTAC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keys.data(),
-                                                     keys_sorted.data(), values.data(),
-                                                     order.data(), n, 0, end_bit, stream));
-    cub_temp.resize(bytes);
-    PSTAC_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(cub_temp.data(), bytes, keys.data(),
-                                                     keys_sorted.data(), values.data(),
-                                                     order.data(), n, 0, end_bit, stream));
-    n_valid.resize(1);
-    PSTAC_CUDA_CHECK(cudaMemsetAsync(n_valid.data(), 0, sizeof(int), stream));
-    if (n > 0)
-      count_valid_kernel<<<blocks_for(n), kBlock, 0, stream>>>(keys_sorted.data(), n, cells,
-                                                               n_valid.data());
-    PSTAC_CUDA_CHECK(cudaGetLastError());
-    int valid = 0;
-    PSTAC_CUDA_CHECK(
-        cudaMemcpyAsync(&valid, n_valid.data(), sizeof(int), cudaMemcpyDeviceToHost, stream));
-    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
-    const int old_n = n;
-
-    // Reorder every per-particle array; gid_old keeps the old order for the history merge.
-    gid_old.resize(gid.size());
-    launch_gather(gid.data(), gid_old.data(), order.data(), valid, stream);
-    gid.swap(gid_old);
-    permute(x, tmp_vec, valid);
-    permute(v, tmp_vec, valid);
-    permute(w, tmp_vec, valid);
-    permute(f, tmp_vec, valid);
-    permute(t, tmp_vec, valid);
-    permute(radius, tmp_dbl, valid);
-    permute(mass, tmp_dbl, valid);
-    permute(inertia, tmp_dbl, valid);
-    permute(material, tmp_i32, valid);
-    permute(flags, tmp_u32, valid);
-    if (n_walls > 0 && sp.history) {
-      tmp_vec.resize(wall_hist_t.size());
-      launch_gather_blocks(wall_hist_t.data(), tmp_vec.data(), order.data(), valid, n_walls,
+  // Reorder every per-particle array; gid_old keeps the old order for the history merge.
+  gid_old.resize(gid.size());
+  launch_gather(gid.data(), gid_old.data(), order.data(), valid, stream);
+  gid.swap(gid_old);
+  permute(x, tmp_vec, valid);
+  permute(v, tmp_vec, valid);
+  permute(w, tmp_vec, valid);
+  permute(f, tmp_vec, valid);
+  permute(t, tmp_vec, valid);
+  permute(radius, tmp_dbl, valid);
+  permute(mass, tmp_dbl, valid);
+  permute(inertia, tmp_dbl, valid);
+  permute(material, tmp_i32, valid);
+  permute(flags, tmp_u32, valid);
+  if (n_walls > 0 && sp.history) {
+    tmp_vec.resize(wall_hist_t.size());
+    launch_gather_blocks(wall_hist_t.data(), tmp_vec.data(), order.data(), valid, n_walls, stream);
+    wall_hist_t.swap(tmp_vec);
+    if (sp.rolling_history) {
+      tmp_vec.resize(wall_hist_r.size());
+      launch_gather_blocks(wall_hist_r.data(), tmp_vec.data(), order.data(), valid, n_walls,
                            stream);
-      wall_hist_t.swap(tmp_vec);
-      if (sp.rolling_history) {
-        tmp_vec.resize(wall_hist_r.size());
-        launch_gather_blocks(wall_hist_r.data(), tmp_vec.data(), order.data(), valid, n_walls,
-                             stream);
-        wall_hist_r.swap(tmp_vec);
+      wall_hist_r.swap(tmp_vec);
+    }
+    permute(wall_touch, tmp_u32, valid);
+  }
+  stats.lost += old_n - valid;
+  n = valid;
+  x_build.resize(x.size());
+  if (n > 0)
+    PSTAC_CUDA_CHECK(cudaMemcpyAsync(x_build.data(), x.data(), sizeof(Vec3) * n,
+                                     cudaMemcpyDeviceToDevice, stream));
+
+  cell_start.resize(cells);
+  cell_end.resize(cells);
+  launch_cell_ranges(keys_sorted.data(), n, cells, cell_start.data(), cell_end.data(), stream);
+
+  std::swap(list, list_old);
+  list.count.resize(std::max(n, 1));
+  launch_neighbor_count(pview(n), sp, grid, cell_start.data(), cell_end.data(), list.count.data(),
+                        stream);
+  int cap = 0;
+  if (n > 0) {
+    DeviceBuffer<int> d_max(1);
+    bytes = 0;
+    PSTAC_CUDA_CHECK(
+        cub::DeviceReduce::Max(nullptr, bytes, list.count.data(), d_max.data(), n, stream));
+    cub_temp.resize(std::max(bytes, cub_temp.size()));
+    PSTAC_CUDA_CHECK(
+        cub::DeviceReduce::Max(cub_temp.data(), bytes, list.count.data(), d_max.data(), n, stream));
+    DeviceBuffer<long long> d_sum(1);
+    std::size_t bytes2 = 0;
+    PSTAC_CUDA_CHECK(
+        cub::DeviceReduce::Sum(nullptr, bytes2, list.count.data(), d_sum.data(), n, stream));
+    DeviceBuffer<unsigned char> temp2(bytes2);
+    PSTAC_CUDA_CHECK(
+        cub::DeviceReduce::Sum(temp2.data(), bytes2, list.count.data(), d_sum.data(), n, stream));
+    long long sum = 0;
+    PSTAC_CUDA_CHECK(
+        cudaMemcpyAsync(&cap, d_max.data(), sizeof(int), cudaMemcpyDeviceToHost, stream));
+    PSTAC_CUDA_CHECK(
+        cudaMemcpyAsync(&sum, d_sum.data(), sizeof(long long), cudaMemcpyDeviceToHost, stream));
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+    stats.neighbor_entries = sum;
+  } else {
+    stats.neighbor_entries = 0;
+  }
+  list.stride = std::max(n, 1);
+  list.capacity = cap;
+  stats.neighbor_capacity = cap;
+  const std::size_t entries = static_cast<std::size_t>(std::max(cap, 1)) * list.stride;
+  list.idx.resize(entries);
+  if (sp.history) {
+    list.hist_t.resize(entries);
+    if (sp.rolling_history) list.hist_r.resize(entries);
+    list.touch.resize(list.stride);
+  }
+  launch_neighbor_fill(pview(n), sp, grid, cell_start.data(), cell_end.data(), list.view(), stream);
+  if (sp.history) {
+    if (have_list)
+      launch_history_remap(list_old.view(), gid_old.data(), list.view(), gid.data(), order.data(),
+                           n, sp.rolling_history, stream);
+    else
+      list.touch.zero();
+  }
+  have_list = true;
+  ++stats.builds;
+  since_build = 0;
+}
+
+void DeviceDem::Impl::run(long steps) {
+  if (decomposed)
+    throw RunError("DeviceDem::run: a decomposed upload steps through kick_drift_step() and "
+                   "forces_kick_step(), driven by the host solver");
+  // The pair table lives in constant memory, one per process: load this engine's table
+  // (another DeviceDem may have loaded its own since), once this stream's kernels are done.
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+  set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
+  if (!forces_valid) {
+    rebuild();
+    reset_exceeded();
+    forces(0, false, steps == 0);
+    read_flags();
+    forces_valid = true;
+  }
+  long done = 0;
+  while (done < steps) {
+    long batch = std::min<long>(kBatch, steps - done);
+    bool rebuild_due = false;
+    if (settings.interval_rebuild) {
+      const long left = settings.rebuild_interval - since_build;
+      if (left <= batch) {
+        batch = std::max(1L, left);
+        rebuild_due = true;
       }
-      permute(wall_touch, tmp_u32, valid);
     }
-    stats.lost += old_n - valid;
-    n = valid;
-    x_build.resize(x.size());
-    if (n > 0)
-      PSTAC_CUDA_CHECK(cudaMemcpyAsync(x_build.data(), x.data(), sizeof(Vec3) * n,
-                                       cudaMemcpyDeviceToDevice, stream));
-
-    cell_start.resize(cells);
-    cell_end.resize(cells);
-    launch_cell_ranges(keys_sorted.data(), n, cells, cell_start.data(), cell_end.data(), stream);
-
-    std::swap(list, list_old);
-    list.count.resize(std::max(n, 1));
-    launch_neighbor_count(pview(n), sp, grid, cell_start.data(), cell_end.data(), list.count.data(),
-                          stream);
-    int cap = 0;
-    if (n > 0) {
-      DeviceBuffer<int> d_max(1);
-      bytes = 0;
-      PSTAC_CUDA_CHECK(
-          cub::DeviceReduce::Max(nullptr, bytes, list.count.data(), d_max.data(), n, stream));
-      cub_temp.resize(std::max(bytes, cub_temp.size()));
-      PSTAC_CUDA_CHECK(cub::DeviceReduce::Max(cub_temp.data(), bytes, list.count.data(),
-                                              d_max.data(), n, stream));
-      DeviceBuffer<long long> d_sum(1);
-      std::size_t bytes2 = 0;
-      PSTAC_CUDA_CHECK(
-          cub::DeviceReduce::Sum(nullptr, bytes2, list.count.data(), d_sum.data(), n, stream));
-      DeviceBuffer<unsigned char> temp2(bytes2);
-      PSTAC_CUDA_CHECK(
-          cub::DeviceReduce::Sum(temp2.data(), bytes2, list.count.data(), d_sum.data(), n, stream));
-      long long sum = 0;
-      PSTAC_CUDA_CHECK(
-          cudaMemcpyAsync(&cap, d_max.data(), sizeof(int), cudaMemcpyDeviceToHost, stream));
-      PSTAC_CUDA_CHECK(
-          cudaMemcpyAsync(&sum, d_sum.data(), sizeof(long long), cudaMemcpyDeviceToHost, stream));
-      PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
-      stats.neighbor_entries = sum;
-    } else {
-      stats.neighbor_entries = 0;
+    reset_exceeded();
+    const bool check = !settings.interval_rebuild;
+    for (int b = 0; b < batch; ++b) {
+      launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), b, check, stream);
+      if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
+      if (rebuild_due && b == batch - 1) break;
+      forces(b, true, done + b + 1 == steps);
     }
-    list.stride = std::max(n, 1);
-    list.capacity = cap;
-    stats.neighbor_capacity = cap;
-    const std::size_t entries = static_cast<std::size_t>(std::max(cap, 1)) * list.stride;
-    list.idx.resize(entries);
-    if (sp.history) {
-      list.hist_t.resize(entries);
-      if (sp.rolling_history) list.hist_r.resize(entries);
-      list.touch.resize(list.stride);
-    }
-    launch_neighbor_fill(pview(n), sp, grid, cell_start.data(), cell_end.data(), list.view(),
-                         stream);
-    if (sp.history) {
-      if (have_list)
-        launch_history_remap(list_old.view(), gid_old.data(), list.view(), gid.data(), order.data(),
-                             n, sp.rolling_history, stream);
-      else
-        list.touch.zero();
-    }
-    have_list = true;
-    ++stats.builds;
-    since_build = 0;
-  }
-
-  void reset_exceeded() {
-    // 0x7f in every byte is a large positive int: "no step exceeded skin/2".
-    PSTAC_CUDA_CHECK(cudaMemsetAsync(&flags_dev.data()->exceeded_step, 0x7f, sizeof(int), stream));
-  }
-
-  void read_flags() {
-    PSTAC_CUDA_CHECK(cudaMemcpyAsync(flags_host, flags_dev.data(), sizeof(DeviceFlags),
-                                     cudaMemcpyDeviceToHost, stream));
-    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
-    if (flags_host->undefined_pair != 0) {
-      const int k = flags_host->undefined_pair - 1;
-      throw InputError("materials " + std::to_string(k / sp.n_materials) + " and " +
-                       std::to_string(k % sp.n_materials) +
-                       " touch on the GPU but no [contact] section is given for the pair");
-    }
-    if (flags_host->nonfinite != 0)
-      throw RunError("a particle (gid low word " + std::to_string(flags_host->nonfinite_gid_lo) +
-                     ") has a non-finite velocity on the GPU: the time step is too large for "
-                     "the contact stiffness (lower [simulation] timestep_fraction)");
-  }
-
-  void forces(int step, bool kick, bool wall_out) {
-    if (wall_out && n_walls > 0) wall_force.resize(static_cast<std::size_t>(n_walls) * n);
-    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick, wall_out,
-                  stream);
-  }
-
-  void run(long steps) {
-    // The pair table lives in constant memory, one per process: load this engine's table
-    // (another DeviceDem may have loaded its own since), once this stream's kernels are done.
-    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
-    set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
-    if (!forces_valid) {
+    read_flags();
+    const int exceeded = flags_host->exceeded_step;
+    if (exceeded < batch || rebuild_due) {
+      // Steps before `last` are complete; step `last` has kicked and drifted only.
+      const int last = exceeded < batch ? exceeded : static_cast<int>(batch - 1);
+      since_build += last + 1;
       rebuild();
       reset_exceeded();
-      forces(0, false, steps == 0);
+      forces(0, true, done + last + 1 == steps);
       read_flags();
-      forces_valid = true;
-    }
-    long done = 0;
-    while (done < steps) {
-      long batch = std::min<long>(kBatch, steps - done);
-      bool rebuild_due = false;
-      if (settings.interval_rebuild) {
-        const long left = settings.rebuild_interval - since_build;
-        if (left <= batch) {
-          batch = std::max(1L, left);
-          rebuild_due = true;
-        }
-      }
-      reset_exceeded();
-      const bool check = !settings.interval_rebuild;
-      for (int b = 0; b < batch; ++b) {
-        launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), b, check, stream);
-        if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
-        if (rebuild_due && b == batch - 1) break;
-        forces(b, true, done + b + 1 == steps);
-      }
-      read_flags();
-      const int exceeded = flags_host->exceeded_step;
-      if (exceeded < batch || rebuild_due) {
-        // Steps before `last` are complete; step `last` has kicked and drifted only.
-        const int last = exceeded < batch ? exceeded : static_cast<int>(batch - 1);
-        since_build += last + 1;
-        rebuild();
-        reset_exceeded();
-        forces(0, true, done + last + 1 == steps);
-        read_flags();
-        done += last + 1;
-      } else {
-        done += batch;
-        since_build += batch;
-      }
+      done += last + 1;
+    } else {
+      done += batch;
+      since_build += batch;
     }
   }
-};
+}
 
 DeviceDem::DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParams>& pairs,
                      int n_materials, const std::vector<dem::Wall>& walls,
@@ -437,8 +302,8 @@ template <class Impl> void copy_slots(const Impl& m, int first, int count, dem::
     using T = typename std::remove_reference_t<decltype(vec)>::value_type;
     vec.resize(count);
     if (count > 0)
-      PSTAC_CUDA_CHECK(cudaMemcpy(vec.data(), buf.data() + first, sizeof(T) * count,
-                                  cudaMemcpyDeviceToHost));
+      PSTAC_CUDA_CHECK(
+          cudaMemcpy(vec.data(), buf.data() + first, sizeof(T) * count, cudaMemcpyDeviceToHost));
   };
   get(m.gid, p.gid);
   get(m.x, p.x);

@@ -3,6 +3,7 @@
 
 #include "dem/contact/contact_types.hpp"
 #include "dem/domain.hpp"
+#include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/walls.hpp"
 
@@ -75,6 +76,34 @@ public:
   void unpack_halo_host(const std::vector<double>& buf, const std::vector<std::int32_t>& slots);
   // Ghost slots [size(), size() + ghost_count()) as a particle store (tests).
   void download_ghosts(dem::ParticleStore& p) const;
+
+  // Decomposed runs (several ranks, or a periodic box whose images are ghosts): the host
+  // dem::Solver keeps the decomposition, migrates and rebuilds; between its rebuilds the
+  // device integrates and computes forces with the host's rows. One step is
+  //   kick_drift_step() → host: clock, rebuild due? → no: ghost motion through the host's
+  //   halo (download_motion, Halo::update, upload_ghost_motion), forces_kick_step();
+  //   yes: download_decomposed(), the host finishes the step, upload_decomposed().
+  // Uploads the local store `p` (owned slots [0, owned), ghosts after, positions as on the
+  // host: ghosts keep their owner's bits, pairs are formed by minimum image), the owned rows
+  // of `list` with `pair_history` (one per entry), `wall_history` (owned-major) and the walls.
+  void upload_decomposed(const dem::ParticleStore& p, std::size_t owned,
+                         const dem::NeighborList& list,
+                         const std::vector<dem::ContactHistory>& pair_history,
+                         const std::vector<dem::ContactHistory>& wall_history,
+                         const std::vector<dem::Wall>& walls);
+  // First half kick and drift of the owned particles (and the walls' motion); returns whether
+  // one of them moved more than skin/2 since the upload.
+  bool kick_drift_step();
+  // x, v and ω of owned slots `idx` into the same slots of p.
+  void download_motion(const std::vector<std::int32_t>& idx, dem::ParticleStore& p) const;
+  // x, v and ω of p's ghost slots [owned, p.size()) onto the device.
+  void upload_ghost_motion(const dem::ParticleStore& p);
+  // Pair and wall forces and the second half kick; writes the per-wall forces when asked.
+  void forces_kick_step(bool wall_out);
+  // Owned x, v, ω, force and torque into p's first owned slots, and the histories in the
+  // layout upload_decomposed() took them (entries out of contact: zero).
+  void download_decomposed(dem::ParticleStore& p, std::vector<dem::ContactHistory>& pair_history,
+                           std::vector<dem::ContactHistory>& wall_history) const;
 
 private:
   struct Impl;

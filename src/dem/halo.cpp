@@ -3,6 +3,8 @@
 #include "dem/particle_record.hpp"
 #include "parallel/exchange.hpp"
 
+#include <algorithm>
+
 namespace pstac::dem {
 
 namespace {
@@ -105,6 +107,14 @@ void Halo::update(MPI_Comm comm, ParticleStore& p) {
       p.w[g] = {b[6], b[7], b[8]};
     }
   }
+}
+
+std::vector<std::int32_t> Halo::sources() const {
+  std::vector<std::int32_t> out;
+  for (const Target& t : to_) out.insert(out.end(), t.index.begin(), t.index.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 std::size_t Halo::words_sent() const {

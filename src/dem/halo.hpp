@@ -27,6 +27,9 @@ public:
   // Doubles this rank sends to other ranks in one update().
   std::size_t words_sent() const;
   std::size_t ghosts() const { return ghosts_; }
+  // The owned particles whose state update() reads (sent to other ranks or copied to own
+  // periodic images), ascending, each once.
+  std::vector<std::int32_t> sources() const;
 
 private:
   struct Target {

@@ -162,46 +162,63 @@ void Solver::update_ghosts() {
   comm_seconds_ += MPI_Wtime() - t0;
 }
 
-void Solver::step() {
-  const double dt = settings_.dt;
-  if (!forces_valid_) {
-    // The state may have been edited since the last rebuild (initial velocities): refresh
-    // the ghosts from their owners before the first forces.
-    if (needs_rebuild())
-      rebuild();
-    else
-      update_ghosts();
-    compute_forces();
-    forces_valid_ = true;
-  }
+void Solver::prepare_forces() {
+  if (forces_valid_) return;
+  // The state may have been edited since the last rebuild (initial velocities): refresh
+  // the ghosts from their owners before the first forces.
+  if (needs_rebuild())
+    rebuild();
+  else
+    update_ghosts();
+  compute_forces();
+  forces_valid_ = true;
+}
+
+void Solver::kick_drift_owned() {
   auto& P = particles;
+  const double dt = settings_.dt;
   for (const std::int32_t i : owned_) {
     if (P.flags[i] & kFixed) continue;
     half_kick(P.v[i], P.w[i], P.f[i], P.t[i], P.mass[i], P.inertia[i], settings_.gravity, dt,
               settings_.rotation);
     drift(P.x[i], P.v[i], dt);
   }
+}
+
+void Solver::advance_clock() {
+  const double dt = settings_.dt;
   for (Wall& w : walls_) w.point += w.velocity * dt;
   for (auto& c : contributors_) c->advance(time + dt, dt);
   time += dt;
   ++steps;
   ++steps_since_build_;
   insert_due();
-  if (needs_rebuild())
+}
+
+void Solver::finish_step(bool rebuild_now) {
+  if (rebuild_now)
     rebuild();
   else
     update_ghosts();
   compute_forces();
+  auto& P = particles;
   for (const std::int32_t i : owned_) {
     if (P.flags[i] & kFixed) continue;
-    half_kick(P.v[i], P.w[i], P.f[i], P.t[i], P.mass[i], P.inertia[i], settings_.gravity, dt,
-              settings_.rotation);
+    half_kick(P.v[i], P.w[i], P.f[i], P.t[i], P.mass[i], P.inertia[i], settings_.gravity,
+              settings_.dt, settings_.rotation);
     if (!std::isfinite(P.v[i].x + P.v[i].y + P.v[i].z))
       throw RunError("particle " + std::to_string(P.gid[i]) +
                      " has a non-finite velocity at t = " + std::to_string(time) +
                      " s: the time step is too large for the contact "
                      "stiffness (lower [simulation] timestep_fraction)");
   }
+}
+
+void Solver::step() {
+  prepare_forces();
+  kick_drift_owned();
+  advance_clock();
+  finish_step(needs_rebuild());
 }
 
 Solver::Energies Solver::energies() const {

@@ -122,6 +122,27 @@ public:
   std::int64_t next_gid() const { return next_gid_; }
   std::vector<Inserter>& inserters() { return inserters_; }
 
+  // Hooks of the GPU backend for decomposed runs (scenarios/dem_device_decomposed): the
+  // device integrates and computes forces between rebuilds, the solver keeps the
+  // decomposition. step() is prepare_forces(); kick_drift_owned(); advance_clock();
+  // finish_step(needs a rebuild); the device replaces the first and, between rebuilds, the
+  // force part of the last.
+  void prepare_forces(); // collective: first rebuild and forces, if not done yet
+  void kick_drift_owned();
+  void advance_clock(); // walls, bodies, time and step counters, due insertions (collective)
+  // Collective: whether a rebuild is due this step, given whether an owned particle of this
+  // rank moved more than skin/2 (-1: test the solver's own positions).
+  bool rebuild_due(int moved_locally);
+  // Rebuild (when asked) or ghost update, forces, second half kick (collective).
+  void finish_step(bool rebuild_now);
+  void update_ghosts(); // owners' x, v, ω to their ghosts (collective)
+  const Halo& halo() const { return halo_; }
+  std::vector<ContactHistory>& pair_history() { return pair_history_; }
+  std::vector<ContactHistory>& wall_history() { return wall_history_; }
+  const std::vector<Vec3>& images() const { return image_; }
+  // This rank's force on each wall during the last step (not reduced over ranks).
+  std::vector<Vec3>& local_wall_forces() { return wall_force_; }
+
 private:
   // solver_rebuild.cpp
   void rebuild();
@@ -140,7 +161,6 @@ private:
   template <bool History> void pair_forces();
   [[noreturn]] void throw_undefined_pair(int a, int b) const;
   void wall_forces_on_owned();
-  void update_ghosts();
 
   MPI_Comm comm_;
   int rank_ = 0, nranks_ = 1;

@@ -65,9 +65,15 @@ void Solver::insert_due() {
 }
 
 bool Solver::needs_rebuild() {
+  return rebuild_due(-1);
+}
+
+bool Solver::rebuild_due(int moved_locally) {
   int local = store_changed_ || particles.size() != n_local_built_;
   if (!local && settings_.rebuild == NeighborList::Mode::Interval)
     local = steps_since_build_ >= settings_.rebuild_interval;
+  else if (!local && moved_locally >= 0)
+    local = moved_locally;
   else if (!local) {
     const double limit2 = 0.25 * settings_.skin * settings_.skin;
     for (std::size_t i = 0; i < owned_.size() && !local; ++i)

@@ -2,11 +2,13 @@
 
 #include "core/error.hpp"
 #include "dem/gather.hpp"
+#include "parallel/node_rank.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
 #if PSTAC_WITH_CUDA
+#include "decomposed_run.hpp"
 #include "device_dem.hpp"
 #include "device_info.hpp"
 #endif
@@ -63,14 +65,7 @@ public:
 
 private:
   static cuda::DeviceSettings settings(const dem::SolverSettings& s) {
-    cuda::DeviceSettings d;
-    d.dt = s.dt;
-    d.gravity = s.gravity;
-    d.rotation = s.rotation;
-    d.skin = s.skin;
-    d.interval_rebuild = s.rebuild == dem::NeighborList::Mode::Interval;
-    d.rebuild_interval = s.rebuild_interval;
-    return d;
+    return cuda::device_settings(s);
   }
 
   dem::Solver& solver_;
@@ -80,14 +75,59 @@ private:
   bool fresh_ = false;
 };
 
-int local_rank(MPI_Comm comm) {
-  MPI_Comm node;
-  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
-  int r = 0;
-  MPI_Comm_rank(node, &r);
-  MPI_Comm_free(&node);
-  return r;
-}
+// A rank's subdomain on its GPU; every query is collective, as the CPU solver's are.
+class DecomposedCudaStepper final : public DeviceStepper {
+public:
+  DecomposedCudaStepper(dem::Solver& solver, int device)
+      : solver_(solver), device_(device), run_(solver) {}
+
+  void step(long n) override {
+    run_.step(n);
+    fresh_ = false;
+  }
+  const dem::ParticleStore& particles() override {
+    if (!fresh_) {
+      run_.pull();
+      state_ = dem::owned_particles(solver_);
+    }
+    fresh_ = true;
+    return state_;
+  }
+  std::size_t size() const override { return static_cast<std::size_t>(solver_.particle_count()); }
+  dem::Solver::Energies energies() override {
+    run_.pull();
+    return solver_.energies();
+  }
+  double max_speed() override {
+    run_.pull();
+    return solver_.max_speed();
+  }
+  std::vector<Vec3> wall_forces() override {
+    const std::vector<Vec3> local = run_.local_wall_forces();
+    std::vector<double> sum(3 * local.size());
+    MPI_Allreduce(local.data(), sum.data(), static_cast<int>(sum.size()), MPI_DOUBLE, MPI_SUM,
+                  solver_.comm());
+    std::vector<Vec3> out(local.size());
+    for (std::size_t w = 0; w < out.size(); ++w)
+      out[w] = {sum[3 * w], sum[3 * w + 1], sum[3 * w + 2]};
+    return out;
+  }
+  long lost() const override { return solver_.lost(); }
+  long neighbor_builds() const override { return solver_.neighbor_builds(); }
+  std::string device() const override { return cuda::device_description(device_); }
+  void hand_back(dem::Solver& solver) override {
+    (void)solver; // it is the solver this run steps: the state only has to come down
+    run_.pull();
+  }
+
+private:
+  dem::Solver& solver_;
+  int device_;
+  cuda::DecomposedDeviceRun run_;
+  dem::ParticleStore state_;
+  bool fresh_ = false;
+};
+
 #endif
 
 } // namespace
@@ -95,7 +135,8 @@ int local_rank(MPI_Comm comm) {
 std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::Solver& solver,
                                               MPI_Comm comm, bool verbose) {
   if (backend == "cpu") return nullptr;
-  const bool asked = backend == "cuda";
+  const bool decomposed_asked = backend == "cuda-decomposed";
+  const bool asked = backend == "cuda" || decomposed_asked;
   // Why the device path cannot take this run (empty: it can).
   std::string why;
   int nranks = 1;
@@ -121,19 +162,17 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
       std::printf("pstac: backend auto: running on the CPU (%s)\n", why.c_str());
     return nullptr;
   }
-  if (nranks > 1) {
-    int rank = 0;
-    MPI_Comm_rank(comm, &rank);
-    if (rank == 0)
-      std::printf("pstac: backend %s: %d ranks run on the CPU (the GPU path is single-rank "
-                  "until its halo exchange is wired to MPI)\n",
-                  backend.c_str(), nranks);
-    return nullptr;
-  }
 #if PSTAC_WITH_CUDA
-  const int id = cuda::select_device_for_rank(local_rank(comm));
-  auto stepper = std::make_unique<CudaStepper>(solver, id);
-  if (verbose) std::printf("pstac: backend cuda on %s\n", stepper->device().c_str());
+  const int id = cuda::select_device_for_rank(parallel::node_local_rank(comm));
+  std::unique_ptr<DeviceStepper> stepper;
+  if (nranks > 1 || decomposed_asked)
+    stepper = std::make_unique<DecomposedCudaStepper>(solver, id);
+  else
+    stepper = std::make_unique<CudaStepper>(solver, id);
+  if (verbose)
+    std::printf("pstac: backend cuda on %s%s\n", stepper->device().c_str(),
+                nranks > 1 || decomposed_asked ? " (each rank its subdomain; rebuilds on the host)"
+                                               : "");
   return stepper;
 #else
   return nullptr;

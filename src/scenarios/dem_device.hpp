@@ -28,14 +28,19 @@ public:
   virtual long lost() const = 0;
   virtual long neighbor_builds() const = 0;
   virtual std::string device() const = 0;
+  // Gives the run's state back to the solver (for post-processing and the checkpoint).
+  // Default: the particles without contact history (Solver::adopt_particles).
+  virtual void hand_back(dem::Solver& solver) { solver.adopt_particles(particles(), lost()); }
 };
 
 // Resolves `backend` ("auto", "cpu", "cuda") for this run. Returns a stepper holding the
 // solver's current particles on the GPU (local rank modulo visible devices) when it resolves
 // to cuda, nullptr for the CPU path. backend = cuda throws InputError when no GPU is visible,
 // the build has no CUDA, or the run needs what the device path lacks (meshes, insertion
-// after the start); auto then runs on the CPU and says why (rank 0, when `verbose`). Runs on
-// more than one rank use the CPU until the device halo exchange is wired to MPI.
+// after the start); auto then runs on the CPU and says why (rank 0, when `verbose`). On
+// more than one rank each rank steps its subdomain on its GPU (cuda::DecomposedDeviceRun),
+// the host solver keeping the decomposition; `[simulation] backend = cuda-decomposed` takes
+// that path on one rank too.
 std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::Solver& solver,
                                               MPI_Comm comm, bool verbose);
 

@@ -185,7 +185,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   if (snap_every == 0 || solver.steps % snap_every != 0) snapshot();
   if (root) series->close();
   // Scenario post-processing (the pile's angle) reads the solver's particles.
-  if (device) solver.adopt_particles(device->particles(), device->lost());
+  if (device) device->hand_back(solver);
   // The device keeps its contact history to itself: a checkpoint after a GPU run restarts
   // with springs at zero (the CPU path carries them; see docs/parallel.md).
   io::write_checkpoint(solver, checkpoint);

@@ -56,10 +56,12 @@ void add_dem_schema(config::Schema& schema) {
       key("neighbor_interval", Type::Integer, Dim::None, "100",
           "Steps between rebuilds in interval mode.", 1, 1e9),
       key("seed", Type::Integer, Dim::None, "1", "Seed of every random number stream.", 0, 1e18),
-      choice("backend", {"auto", "cpu", "cuda"}, "auto",
+      choice("backend", {"auto", "cpu", "cuda", "cuda-decomposed"}, "auto",
              "Where the particles are stepped. auto: on a GPU when one is visible and the run "
-             "allows it (one rank, no meshes, no insertion after the start), else on the CPU; "
-             "cuda: on a GPU or an error saying why not; cpu: on the CPU."),
+             "allows it (no meshes, no insertion after the start), else on the CPU; cuda: on "
+             "a GPU or an error saying why not (one GPU per rank: local rank modulo the "
+             "visible devices; on several ranks each steps its subdomain, rebuilds on the "
+             "host); cuda-decomposed: that multi-rank path on one rank too; cpu: on the CPU."),
   };
 
   auto& dom = schema.section("domain");

@@ -15,6 +15,16 @@ add_executable(test_device_agreement test_device_agreement.cpp)
 target_link_libraries(test_device_agreement PRIVATE pstac_cuda pstac_dem pstac_options)
 add_test(NAME gpu/cpu_gpu_agreement COMMAND test_device_agreement)
 
+# The decomposed path on 1 and 2 ranks (ranks share the visible GPUs).
+add_executable(test_device_decomposed test_device_decomposed.cpp)
+target_link_libraries(test_device_decomposed PRIVATE pstac_cuda pstac_dem pstac_options)
+foreach(n 1 2)
+  add_test(NAME gpu/decomposed_${n}_ranks
+           COMMAND ${PSTAC_MPIEXEC} -n ${n} $<TARGET_FILE:test_device_decomposed>)
+  set_tests_properties(gpu/decomposed_${n}_ranks PROPERTIES ENVIRONMENT "${PSTAC_TEST_ENV}")
+endforeach()
+
 set_tests_properties(gpu/contact_force_agreement gpu/neighbor_list_brute_force
-                     gpu/halo_pack_unpack gpu/cpu_gpu_agreement
+                     gpu/halo_pack_unpack gpu/cpu_gpu_agreement gpu/decomposed_1_ranks
+                     gpu/decomposed_2_ranks
                      PROPERTIES LABELS "gpu;unit" SKIP_RETURN_CODE 77)

@@ -5,10 +5,15 @@
 #include "dem/domain.hpp"
 #include "dem/materials.hpp"
 #include "dem/particles.hpp"
+#include "dem/solver.hpp"
 #include "dem/walls.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <random>
+#include <vector>
 
 namespace pstac::gputest {
 
@@ -55,6 +60,83 @@ inline dem::Wall plane(const Vec3& point, const Vec3& normal) {
   w.point = point;
   w.axis = normal;
   return w;
+}
+
+// A deterministic case for CPU-GPU comparisons.
+struct Case {
+  const char* name;
+  dem::Domain domain;
+  std::vector<dem::Wall> walls;
+  dem::MaterialTable materials;
+  dem::SolverSettings settings;
+  dem::ParticleStore particles;
+};
+
+// 2880 spheres fall onto a floor in a box periodic in x and y: slider, rotation off.
+inline Case slider_periodic_case(double d) {
+  Case c{"slider, rotation off, periodic x y", {}, {}, {}, {}, {}};
+  c.domain.lo = {0, 0, 0};
+  c.domain.hi = {12 * 1.1 * d, 12 * 1.1 * d, 40 * d};
+  c.domain.periodic[0] = c.domain.periodic[1] = true;
+  c.walls.push_back(plane({0, 0, 0}, {0, 0, 1}));
+  c.materials = one_material(dem::TangentialLaw::Slider, 2000.0, 0.5);
+  c.settings.dt = 1e-5;
+  c.settings.rotation = false;
+  c.settings.skin = 0.2 * 1.1 * d;
+  c.particles = jittered_lattice(12, 12, 20, d, 0.2 * d, 0.05, 11);
+  return c;
+}
+
+// 2940 spheres fall into a rotating cylindrical vessel: tangential history, rotation on.
+inline Case history_cylinder_case(double d) {
+  Case c{"history, rotation on, rotating cylinder", {}, {}, {}, {}, {}};
+  const double R = 11.5 * d, half = 7 * 1.1 * d;
+  c.domain.lo = {-R - d, -R - d, 0};
+  c.domain.hi = {R + d, R + d, 40 * d};
+  c.walls.push_back(plane({0, 0, 0}, {0, 0, 1}));
+  dem::Wall cyl;
+  cyl.type = dem::WallType::CylinderInside;
+  cyl.point = {0, 0, 0};
+  cyl.axis = {0, 0, 1};
+  cyl.radius = R;
+  cyl.omega = 3.0;
+  c.walls.push_back(cyl);
+  c.materials = one_material(dem::TangentialLaw::History, 2000.0, 0.5);
+  c.settings.dt = 1e-5;
+  c.settings.rotation = true;
+  c.settings.skin = 0.2 * 1.1 * d;
+  c.particles = jittered_lattice(14, 14, 15, d, 0.2 * d, 0.05, 12);
+  for (Vec3& x : c.particles.x) x.x -= half, x.y -= half;
+  return c;
+}
+
+// How far two runs of the same particles are apart.
+struct Deviation {
+  double x = 0.0, v = 0.0; // max |Δx| / d, max |Δv| / max |v|
+  bool same_particles = true;
+};
+
+// Compares the particles of a and b by gid (any store with gid, x, v and size(): a
+// ParticleStore or dem::GatheredParticles); positions by minimum image, since two runs wrap
+// across periodic sides at different steps.
+template <class A, class B>
+Deviation compare(const A& a, const B& b, double d, const dem::Domain& dom) {
+  Deviation dev;
+  std::map<std::int64_t, std::size_t> where;
+  for (std::size_t i = 0; i < b.size(); ++i) where[b.gid[i]] = i;
+  dev.same_particles = a.size() == b.size();
+  double vmax = 1e-300;
+  for (const Vec3& v : a.v) vmax = std::max(vmax, norm(v));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    auto it = where.find(a.gid[i]);
+    if (it == where.end()) {
+      dev.same_particles = false;
+      continue;
+    }
+    dev.x = std::max(dev.x, norm(dom.displacement(a.x[i], b.x[it->second])) / d);
+    dev.v = std::max(dev.v, norm(a.v[i] - b.v[it->second]) / vmax);
+  }
+  return dev;
 }
 
 } // namespace pstac::gputest

@@ -24,7 +24,6 @@
 #include "gpu_bed.hpp"
 
 #include <cstdio>
-#include <map>
 #include <mpi.h>
 #include <random>
 
@@ -32,40 +31,10 @@ using namespace pstac;
 
 namespace {
 
-struct Deviation {
-  double x = 0.0, v = 0.0; // max |Δx| / d, max |Δv| / max |v|
-  bool same_particles = true;
-};
+using gputest::compare;
+using gputest::Deviation;
 
-Deviation compare(const dem::ParticleStore& a, const dem::ParticleStore& b, double d,
-                  const dem::Domain& dom) {
-  Deviation dev;
-  std::map<std::int64_t, std::size_t> where;
-  for (std::size_t i = 0; i < b.size(); ++i) where[b.gid[i]] = i;
-  dev.same_particles = a.size() == b.size();
-  double vmax = 1e-300;
-  for (const Vec3& v : a.v) vmax = std::max(vmax, norm(v));
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    auto it = where.find(a.gid[i]);
-    if (it == where.end()) {
-      dev.same_particles = false;
-      continue;
-    }
-    // Minimum image: the two paths wrap positions across periodic sides at different steps.
-    dev.x = std::max(dev.x, norm(dom.displacement(a.x[i], b.x[it->second])) / d);
-    dev.v = std::max(dev.v, norm(a.v[i] - b.v[it->second]) / vmax);
-  }
-  return dev;
-}
-
-struct Case {
-  const char* name;
-  dem::Domain domain;
-  std::vector<dem::Wall> walls;
-  dem::MaterialTable materials;
-  dem::SolverSettings settings;
-  dem::ParticleStore particles;
-};
+using gputest::Case;
 
 bool run_case(const Case& c, double d) {
   const int segments = 6, seg_steps = 500;
@@ -139,40 +108,8 @@ int main(int argc, char** argv) {
   std::printf("device: %s\n", cuda::device_description(0).c_str());
   const double d = 2e-3;
   bool ok = true;
-  {
-    Case c{"slider, rotation off, periodic x y", {}, {}, {}, {}, {}};
-    c.domain.lo = {0, 0, 0};
-    c.domain.hi = {12 * 1.1 * d, 12 * 1.1 * d, 40 * d};
-    c.domain.periodic[0] = c.domain.periodic[1] = true;
-    c.walls.push_back(gputest::plane({0, 0, 0}, {0, 0, 1}));
-    c.materials = gputest::one_material(dem::TangentialLaw::Slider, 2000.0, 0.5);
-    c.settings.dt = 1e-5;
-    c.settings.rotation = false;
-    c.settings.skin = 0.2 * 1.1 * d;
-    c.particles = gputest::jittered_lattice(12, 12, 20, d, 0.2 * d, 0.05, 11);
-    ok = run_case(c, d) && ok;
-  }
-  {
-    Case c{"history, rotation on, rotating cylinder", {}, {}, {}, {}, {}};
-    const double R = 11.5 * d, half = 7 * 1.1 * d;
-    c.domain.lo = {-R - d, -R - d, 0};
-    c.domain.hi = {R + d, R + d, 40 * d};
-    c.walls.push_back(gputest::plane({0, 0, 0}, {0, 0, 1}));
-    dem::Wall cyl;
-    cyl.type = dem::WallType::CylinderInside;
-    cyl.point = {0, 0, 0};
-    cyl.axis = {0, 0, 1};
-    cyl.radius = R;
-    cyl.omega = 3.0;
-    c.walls.push_back(cyl);
-    c.materials = gputest::one_material(dem::TangentialLaw::History, 2000.0, 0.5);
-    c.settings.dt = 1e-5;
-    c.settings.rotation = true;
-    c.settings.skin = 0.2 * 1.1 * d;
-    c.particles = gputest::jittered_lattice(14, 14, 15, d, 0.2 * d, 0.05, 12);
-    for (Vec3& x : c.particles.x) x.x -= half, x.y -= half;
-    ok = run_case(c, d) && ok;
-  }
+  ok = run_case(gputest::slider_periodic_case(d), d) && ok;
+  ok = run_case(gputest::history_cylinder_case(d), d) && ok;
   MPI_Finalize();
   return ok ? 0 : 1;
 }

@@ -1,0 +1,225 @@
+// DeviceDem for decomposed runs: the host solver's local store, rows and histories are
+// uploaded after each of its rebuilds; between rebuilds the device steps one step per call,
+// with ghost motion forwarded through the host's halo.
+#include "dem/contact_rows.hpp"
+#include "device_dem_impl.hpp"
+
+#include <climits>
+
+namespace pstac::cuda {
+
+namespace {
+
+template <class T>
+void to_device(DeviceBuffer<T>& d, const T* h, std::size_t first, std::size_t count,
+               cudaStream_t s) {
+  if (count > 0)
+    PSTAC_CUDA_CHECK(
+        cudaMemcpyAsync(d.data() + first, h, sizeof(T) * count, cudaMemcpyHostToDevice, s));
+}
+
+template <class T>
+void to_host(T* h, const DeviceBuffer<T>& d, std::size_t first, std::size_t count, cudaStream_t s) {
+  if (count > 0)
+    PSTAC_CUDA_CHECK(
+        cudaMemcpyAsync(h, d.data() + first, sizeof(T) * count, cudaMemcpyDeviceToHost, s));
+}
+
+template <class T> void upload_all(DeviceBuffer<T>& d, const std::vector<T>& h, cudaStream_t s) {
+  d.resize(h.size());
+  to_device(d, h.data(), 0, h.size(), s);
+}
+
+} // namespace
+
+void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned,
+                                  const dem::NeighborList& list,
+                                  const std::vector<dem::ContactHistory>& pair_history,
+                                  const std::vector<dem::ContactHistory>& wall_history,
+                                  const std::vector<dem::Wall>& walls) {
+  Impl& m = *impl_;
+  const cudaStream_t s = m.stream;
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
+  m.decomposed = true;
+  m.n = static_cast<int>(owned);
+  m.ghosts = static_cast<int>(p.size() - owned);
+  upload_all(m.gid, p.gid, s);
+  upload_all(m.x, p.x, s);
+  upload_all(m.v, p.v, s);
+  upload_all(m.w, p.w, s);
+  upload_all(m.f, p.f, s);
+  upload_all(m.t, p.t, s);
+  upload_all(m.radius, p.radius, s);
+  upload_all(m.mass, p.mass, s);
+  upload_all(m.inertia, p.inertia, s);
+  upload_all(m.material, p.material, s);
+  upload_all(m.flags, p.flags, s);
+  m.x_build.resize(std::max<std::size_t>(owned, 1));
+  to_device(m.x_build, p.x.data(), 0, owned, s);
+  bool w_nonzero = false;
+  for (const Vec3& w : p.w) w_nonzero = w_nonzero || w.x != 0.0 || w.y != 0.0 || w.z != 0.0;
+  m.sp.read_w = m.settings.rotation || w_nonzero;
+  if (walls.size() != static_cast<std::size_t>(m.n_walls))
+    throw RunError("upload_decomposed: the wall count changed");
+  m.walls.resize(walls.size());
+  to_device(m.walls, walls.data(), 0, walls.size(), s);
+
+  // The host's CSR rows as ELL columns; a history entry is marked touching when it holds a
+  // spring (at rest: read as zero, as the force kernel does for untouched entries).
+  const int n = m.n, stride = std::max(n, 1);
+  int cap = 0;
+  for (int i = 0; i < n; ++i) cap = std::max(cap, list.offsets[i + 1] - list.offsets[i]);
+  const std::size_t entries = static_cast<std::size_t>(std::max(cap, 1)) * stride;
+  std::vector<std::int32_t> count(stride, 0), idx(entries, 0);
+  std::vector<Vec3> ht, hr;
+  std::vector<std::uint64_t> touch;
+  if (m.sp.history) {
+    ht.assign(entries, Vec3{});
+    if (m.sp.rolling_history) hr.assign(entries, Vec3{});
+    touch.assign(stride, 0);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int first = list.offsets[i];
+    count[i] = list.offsets[i + 1] - first;
+    for (int k = 0; k < count[i]; ++k) {
+      const std::size_t e = static_cast<std::size_t>(k) * stride + i;
+      idx[e] = list.neighbors[first + k];
+      if (!m.sp.history) continue;
+      const dem::ContactHistory& h = pair_history[first + k];
+      if (dem::at_rest(h)) continue;
+      ht[e] = h.tangential;
+      if (m.sp.rolling_history) hr[e] = h.rolling;
+      if (k < 64) touch[i] |= std::uint64_t{1} << k;
+    }
+  }
+  m.list.stride = stride;
+  m.list.capacity = cap;
+  upload_all(m.list.count, count, s);
+  upload_all(m.list.idx, idx, s);
+  if (m.sp.history) {
+    upload_all(m.list.hist_t, ht, s);
+    if (m.sp.rolling_history) upload_all(m.list.hist_r, hr, s);
+    upload_all(m.list.touch, touch, s);
+  }
+  m.stats.neighbor_entries = static_cast<long>(list.entry_count());
+  m.stats.neighbor_capacity = cap;
+
+  const std::size_t nw = walls.size();
+  if (m.sp.history && nw > 0) {
+    std::vector<Vec3> wt(std::max<std::size_t>(owned * nw, 1)), wr;
+    if (m.sp.rolling_history) wr.assign(wt.size(), Vec3{});
+    std::vector<std::uint32_t> wtouch(std::max<std::size_t>(owned, 1), 0);
+    for (std::size_t i = 0; i < owned; ++i)
+      for (std::size_t w = 0; w < nw; ++w) {
+        const dem::ContactHistory& h = wall_history[i * nw + w];
+        if (dem::at_rest(h)) continue;
+        wt[i * nw + w] = h.tangential;
+        if (m.sp.rolling_history) wr[i * nw + w] = h.rolling;
+        wtouch[i] |= 1u << w;
+      }
+    upload_all(m.wall_hist_t, wt, s);
+    if (m.sp.rolling_history) upload_all(m.wall_hist_r, wr, s);
+    upload_all(m.wall_touch, wtouch, s);
+  }
+  // The vectors above are pageable and go out of scope: finish the copies now.
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
+  m.have_list = true;
+  m.forces_valid = true; // the host computed this step's forces
+}
+
+bool DeviceDem::kick_drift_step() {
+  Impl& m = *impl_;
+  m.reset_exceeded();
+  launch_kick_drift(m.pview(m.n), m.sp, m.x_build.data(), m.flags_dev.data(), 0,
+                    !m.settings.interval_rebuild, m.stream);
+  if (m.walls_move) launch_move_walls(m.wview(), m.sp, m.flags_dev.data(), 0, m.stream);
+  m.read_flags();
+  return m.flags_host->exceeded_step == 0;
+}
+
+void DeviceDem::download_motion(const std::vector<std::int32_t>& idx, dem::ParticleStore& p) const {
+  Impl& m = *impl_;
+  const int k = static_cast<int>(idx.size());
+  if (k == 0) return;
+  DeviceBuffer<std::int32_t> d_idx(idx.size());
+  to_device(d_idx, idx.data(), 0, idx.size(), m.stream);
+  DeviceBuffer<Vec3> packed(3 * idx.size());
+  launch_gather(m.x.data(), packed.data(), d_idx.data(), k, m.stream);
+  launch_gather(m.v.data(), packed.data() + k, d_idx.data(), k, m.stream);
+  launch_gather(m.w.data(), packed.data() + 2 * k, d_idx.data(), k, m.stream);
+  std::vector<Vec3> h(3 * idx.size());
+  to_host(h.data(), packed, 0, h.size(), m.stream);
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+  for (int a = 0; a < k; ++a) {
+    p.x[idx[a]] = h[a];
+    p.v[idx[a]] = h[k + a];
+    p.w[idx[a]] = h[2 * k + a];
+  }
+}
+
+void DeviceDem::upload_ghost_motion(const dem::ParticleStore& p) {
+  Impl& m = *impl_;
+  const std::size_t first = m.n, count = p.size() - first;
+  if (count != static_cast<std::size_t>(m.ghosts))
+    throw RunError("upload_ghost_motion: the ghost count changed since the upload");
+  to_device(m.x, p.x.data() + first, first, count, m.stream);
+  to_device(m.v, p.v.data() + first, first, count, m.stream);
+  to_device(m.w, p.w.data() + first, first, count, m.stream);
+  // The host arrays may change as soon as this returns.
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+}
+
+void DeviceDem::forces_kick_step(bool wall_out) {
+  Impl& m = *impl_;
+  m.forces(0, true, wall_out);
+  m.read_flags();
+}
+
+void DeviceDem::download_decomposed(dem::ParticleStore& p,
+                                    std::vector<dem::ContactHistory>& pair_history,
+                                    std::vector<dem::ContactHistory>& wall_history) const {
+  Impl& m = *impl_;
+  const cudaStream_t s = m.stream;
+  const std::size_t n = m.n;
+  to_host(p.x.data(), m.x, 0, n, s);
+  to_host(p.v.data(), m.v, 0, n, s);
+  to_host(p.w.data(), m.w, 0, n, s);
+  to_host(p.f.data(), m.f, 0, n, s);
+  to_host(p.t.data(), m.t, 0, n, s);
+  std::vector<std::int32_t> count;
+  std::vector<Vec3> ht, hr, wt, wr;
+  std::vector<std::uint64_t> touch;
+  std::vector<std::uint32_t> wtouch;
+  const std::size_t nw = m.n_walls;
+  if (m.sp.history) {
+    m.list.count.download(count);
+    m.list.hist_t.download(ht);
+    if (m.sp.rolling_history) m.list.hist_r.download(hr);
+    m.list.touch.download(touch);
+    if (nw > 0) {
+      m.wall_hist_t.download(wt);
+      if (m.sp.rolling_history) m.wall_hist_r.download(wr);
+      m.wall_touch.download(wtouch);
+    }
+  }
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
+  if (!m.sp.history) return;
+  std::size_t e_host = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < count[i]; ++k, ++e_host) {
+      const std::size_t e = static_cast<std::size_t>(k) * m.list.stride + i;
+      const bool held = k >= 64 || ((touch[i] >> k) & 1u);
+      pair_history[e_host] = held
+                                 ? dem::ContactHistory{ht[e], m.sp.rolling_history ? hr[e] : Vec3{}}
+                                 : dem::ContactHistory{};
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t w = 0; w < nw; ++w) {
+      const bool held = (wtouch[i] >> w) & 1u;
+      wall_history[i * nw + w] =
+          held ? dem::ContactHistory{wt[i * nw + w], m.sp.rolling_history ? wr[i * nw + w] : Vec3{}}
+               : dem::ContactHistory{};
+    }
+}
+
+} // namespace pstac::cuda

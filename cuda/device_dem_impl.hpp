@@ -1,0 +1,165 @@
+// DeviceDem::Impl: the device arrays and the helpers every DeviceDem source uses (internal to
+// cuda/: included by device_dem.cu and device_dem_decomposed.cu only).
+#pragma once
+
+#include "core/error.hpp"
+#include "cuda_check.hpp"
+#include "device_buffer.hpp"
+#include "device_dem.hpp"
+#include "kernels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace pstac::cuda {
+
+namespace detail {
+
+struct Vec3Sum {
+  __host__ __device__ Vec3 operator()(const Vec3& a, const Vec3& b) const { return a + b; }
+};
+
+struct ListBuffers {
+  int stride = 0, capacity = 0;
+  DeviceBuffer<std::int32_t> count, idx;
+  DeviceBuffer<Vec3> hist_t, hist_r;
+  DeviceBuffer<std::uint64_t> touch;
+  NeighborView view() {
+    NeighborView v;
+    v.stride = stride;
+    v.capacity = capacity;
+    v.count = count.data();
+    v.idx = idx.data();
+    v.hist_t = hist_t.data();
+    v.hist_r = hist_r.data();
+    v.touch = touch.data();
+    return v;
+  }
+};
+
+} // namespace detail
+
+struct DeviceDem::Impl {
+  StepParams sp;
+  DeviceSettings settings;
+  std::vector<dem::PairParams> pairs;
+  int n = 0, ghosts = 0;
+  double rmax = 0.0;
+  cudaStream_t stream = nullptr;
+
+  DeviceBuffer<std::int64_t> gid, gid_old;
+  DeviceBuffer<Vec3> x, v, w, f, t, x_build;
+  DeviceBuffer<double> radius, mass, inertia;
+  DeviceBuffer<std::int32_t> material;
+  DeviceBuffer<std::uint32_t> flags;
+
+  // Scratch of the rebuild.
+  DeviceBuffer<std::int32_t> keys, keys_sorted, values, order, cell_start, cell_end;
+  DeviceBuffer<unsigned char> cub_temp;
+  DeviceBuffer<int> n_valid;
+  DeviceBuffer<Vec3> tmp_vec;
+  DeviceBuffer<double> tmp_dbl;
+  DeviceBuffer<std::int32_t> tmp_i32;
+  DeviceBuffer<std::uint32_t> tmp_u32;
+
+  detail::ListBuffers list, list_old;
+  bool have_list = false;
+
+  int n_walls = 0;
+  DeviceBuffer<dem::Wall> walls;
+  DeviceBuffer<Vec3> wall_hist_t, wall_hist_r, wall_force;
+  DeviceBuffer<std::uint32_t> wall_touch;
+  bool walls_move = false;
+
+  DeviceBuffer<DeviceFlags> flags_dev;
+  DeviceFlags* flags_host = nullptr; // pinned
+
+  GridView grid;
+  DeviceStats stats;
+  bool forces_valid = false;
+  bool decomposed = false; // rows come from the host solver (upload_decomposed)
+  long since_build = 0;
+
+  ParticleView pview(int owned) {
+    ParticleView p;
+    p.n = owned;
+    p.n_total = n + ghosts;
+    p.gid = gid.data();
+    p.x = x.data();
+    p.v = v.data();
+    p.w = w.data();
+    p.f = f.data();
+    p.t = t.data();
+    p.radius = radius.data();
+    p.mass = mass.data();
+    p.inertia = inertia.data();
+    p.material = material.data();
+    p.flags = flags.data();
+    return p;
+  }
+  WallView wview() {
+    WallView wv;
+    wv.n_walls = n_walls;
+    wv.walls = walls.data();
+    wv.hist_t = wall_hist_t.data();
+    wv.hist_r = wall_hist_r.data();
+    wv.touch = wall_touch.data();
+    wv.force_out = wall_force.data();
+    return wv;
+  }
+
+  void setup_grid() {
+    const double min_cell = 2.0 * rmax + settings.skin;
+    const Vec3 L = sp.domain.length();
+    const double len[3] = {L.x, L.y, L.z};
+    double inv[3];
+    for (int a = 0; a < 3; ++a) {
+      grid.n[a] = std::max(1, static_cast<int>(std::floor(len[a] / (min_cell > 0 ? min_cell : 1))));
+      grid.n[a] = std::min(grid.n[a], 1024);
+      inv[a] = grid.n[a] / len[a];
+      grid.periodic[a] = sp.domain.periodic[a];
+    }
+    grid.lo = sp.domain.lo;
+    grid.inv_size = {inv[0], inv[1], inv[2]};
+  }
+
+  template <class T> void permute(DeviceBuffer<T>& a, DeviceBuffer<T>& tmp, int count) {
+    tmp.resize(a.size());
+    launch_gather(a.data(), tmp.data(), order.data(), count, stream);
+    a.swap(tmp);
+  }
+
+  void rebuild(); // cell sort, Verlet list, history remap (device_dem.cu)
+
+  void reset_exceeded() {
+    // 0x7f in every byte is a large positive int: "no step exceeded skin/2".
+    PSTAC_CUDA_CHECK(cudaMemsetAsync(&flags_dev.data()->exceeded_step, 0x7f, sizeof(int), stream));
+  }
+
+  void read_flags() {
+    PSTAC_CUDA_CHECK(cudaMemcpyAsync(flags_host, flags_dev.data(), sizeof(DeviceFlags),
+                                     cudaMemcpyDeviceToHost, stream));
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+    if (flags_host->undefined_pair != 0) {
+      const int k = flags_host->undefined_pair - 1;
+      throw InputError("materials " + std::to_string(k / sp.n_materials) + " and " +
+                       std::to_string(k % sp.n_materials) +
+                       " touch on the GPU but no [contact] section is given for the pair");
+    }
+    if (flags_host->nonfinite != 0)
+      throw RunError("a particle (gid low word " + std::to_string(flags_host->nonfinite_gid_lo) +
+                     ") has a non-finite velocity on the GPU: the time step is too large for "
+                     "the contact stiffness (lower [simulation] timestep_fraction)");
+  }
+
+  void forces(int step, bool kick, bool wall_out) {
+    if (wall_out && n_walls > 0) wall_force.resize(static_cast<std::size_t>(n_walls) * n);
+    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick, wall_out,
+                  stream);
+  }
+
+  void run(long steps); // a batch loop with rebuilds (device_dem.cu)
+};
+
+} // namespace pstac::cuda
