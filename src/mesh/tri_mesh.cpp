@@ -1,6 +1,7 @@
 #include "mesh/tri_mesh.hpp"
 
 #include "core/error.hpp"
+#include "mesh/mesh_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,13 +48,31 @@ void TriMesh::move_rigidly(std::span<const Vec3> moved) {
   compute_extent();
 }
 
+MeshView TriMesh::view() const {
+  static_assert(sizeof(Tri) == 3 * sizeof(int) && sizeof(std::array<int, 3>) == 3 * sizeof(int),
+                "MeshView reads triangles and their edges as 3 ints each");
+  MeshView v;
+  v.n_vertices = num_vertices();
+  v.n_triangles = num_triangles();
+  v.n_edges = num_edges();
+  v.vertices = vertices_.data();
+  v.triangles = triangles_.empty() ? nullptr : triangles_[0].data();
+  v.normals = normals_.data();
+  v.triangle_edges = tri_edges_.empty() ? nullptr : tri_edges_[0].data();
+  v.edges = edges_.data();
+  v.edge_offsets = edge_offsets_.data();
+  v.edge_triangles = edge_tris_.data();
+  v.vertex_offsets = vertex_offsets_.data();
+  v.vertex_triangles = vertex_tris_.data();
+  v.point_tolerance = point_tol_;
+  return v;
+}
+
 void TriMesh::compute_normals() {
   normals_.resize(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
     const Tri& tri = triangles_[t];
-    const Vec3 &a = vertices_[tri[0]], &b = vertices_[tri[1]], &c = vertices_[tri[2]];
-    const Vec3 n = cross(b - a, c - a);
-    normals_[t] = n / norm(n);
+    normals_[t] = unit_face_normal(vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
   }
 }
 

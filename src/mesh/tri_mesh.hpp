@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/vec3.hpp"
+#include "mesh/mesh_edge.hpp"
 
 #include <array>
 #include <span>
@@ -12,21 +13,7 @@ namespace pstac::mesh {
 
 using Tri = std::array<int, 3>;
 
-// Open: one triangle (a boundary); NonManifold: more than two. For two triangles, the
-// dihedral tells Flat / Convex (a ridge seen from the first triangle's front side, the side
-// its normal points to) / Concave (a valley seen from that side).
-enum class EdgeShape : int { Open = 0, Flat = 1, Convex = 2, Concave = 3, NonManifold = 4 };
-
-struct MeshEdge {
-  int v0 = 0, v1 = 0; // vertex ids, v0 < v1
-  EdgeShape shape = EdgeShape::Open;
-  // Angle between the two face normals (rad), > 0 convex, < 0 concave, 0 flat or not two
-  // triangles.
-  double dihedral = 0.0;
-  // The two triangles run along the edge in opposite directions (consistent winding), so
-  // their normals point to the same side and convexity means the same from both.
-  bool oriented = false;
-};
+struct MeshView; // mesh_filter.hpp
 
 class TriMesh {
 public:
@@ -79,6 +66,9 @@ public:
   double bbox_diagonal() const { return norm(hi_ - lo_); }
   // Distance below which two points of this mesh (contact points, say) are one point.
   double point_tolerance() const { return point_tol_; }
+
+  // Flat view of this mesh (pointers into it; valid while it lives and is not moved).
+  MeshView view() const;
 
   int count_edges(EdgeShape s) const;
   // Human-readable notes on open and non-manifold edges and inconsistent winding (empty
