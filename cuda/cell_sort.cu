@@ -102,5 +102,11 @@ template void launch_gather<double>(const double*, double*, const std::int32_t*,
 template void launch_gather<Vec3>(const Vec3*, Vec3*, const std::int32_t*, int, cudaStream_t);
 template void launch_gather_blocks<Vec3>(const Vec3*, Vec3*, const std::int32_t*, int, int,
                                          cudaStream_t);
+// Mesh springs (device_dem.cu): kMeshSlots keys and histories per particle.
+template void launch_gather_blocks<std::uint64_t>(const std::uint64_t*, std::uint64_t*,
+                                                  const std::int32_t*, int, int, cudaStream_t);
+template void launch_gather_blocks<dem::ContactHistory>(const dem::ContactHistory*,
+                                                        dem::ContactHistory*, const std::int32_t*,
+                                                        int, int, cudaStream_t);
 
 } // namespace pstac::cuda

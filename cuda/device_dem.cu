@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
+#include <cub/device/device_scan.cuh>
 #include <string>
 
 namespace pstac::cuda {
@@ -53,6 +54,57 @@ struct ListBuffers {
   }
 };
 
+// One mesh's device arrays (geometry, candidates, springs, per-particle loads).
+struct MeshBuffers {
+  mesh::MeshView shape; // counts only (n_vertices, n_triangles, n_edges)
+  int material = 0;
+  bool moves = false, history = false;
+  DeviceBuffer<Vec3> ref_vertices, vertices, normals, built_vertices, tri_lo, tri_hi;
+  DeviceBuffer<int> triangles, triangle_edges, edge_offsets, edge_triangles, vertex_offsets,
+      vertex_triangles;
+  DeviceBuffer<mesh::MeshEdge> edges;
+  DeviceBuffer<std::int32_t> cand_count, cand_offsets, cand;
+  DeviceBuffer<std::int32_t> spring_count;
+  DeviceBuffer<std::uint64_t> spring_key;
+  DeviceBuffer<dem::ContactHistory> spring_hist;
+  DeviceBuffer<Vec3> force_out, torque_out;
+  DeviceBuffer<std::int32_t> count_out;
+
+  MeshDeviceView view() {
+    MeshDeviceView v;
+    v.geo = shape;
+    v.geo.vertices = vertices.data();
+    v.geo.triangles = triangles.data();
+    v.geo.normals = normals.data();
+    v.geo.triangle_edges = triangle_edges.data();
+    v.geo.edges = edges.data();
+    v.geo.edge_offsets = edge_offsets.data();
+    v.geo.edge_triangles = edge_triangles.data();
+    v.geo.vertex_offsets = vertex_offsets.data();
+    v.geo.vertex_triangles = vertex_triangles.data();
+    v.ref_vertices = ref_vertices.data();
+    v.vertices = vertices.data();
+    v.normals = normals.data();
+    v.built_vertices = built_vertices.data();
+    v.material = material;
+    v.moves = moves;
+    v.history = history;
+    v.cand_offsets = cand_offsets.data();
+    v.cand = cand.data();
+    v.spring_count = spring_count.data();
+    v.spring_key = spring_key.data();
+    v.spring_hist = spring_hist.data();
+    v.force_out = force_out.data();
+    v.torque_out = torque_out.data();
+    v.count_out = count_out.data();
+    return v;
+  }
+};
+
+template <class T> void upload_span(DeviceBuffer<T>& b, const T* p, std::size_t n) {
+  b.upload(std::vector<T>(p, p + n));
+}
+
 } // namespace
 
 struct DeviceDem::Impl {
@@ -86,6 +138,13 @@ struct DeviceDem::Impl {
   DeviceBuffer<Vec3> wall_hist_t, wall_hist_r, wall_force;
   DeviceBuffer<std::uint32_t> wall_touch;
   bool walls_move = false;
+
+  std::vector<std::unique_ptr<MeshBuffers>> meshes;
+  DeviceBuffer<dem::PairParams> pairs_dev;     // the mesh kernel reads the table from here
+  DeviceBuffer<MeshStepState> mesh_states;     // [slot * meshes + m], slot = step of the batch
+  std::vector<MeshStepState> mesh_states_host; // staging
+  MeshStateFn mesh_state_fn;
+  bool loads_valid = false;
 
   DeviceBuffer<DeviceFlags> flags_dev;
   DeviceFlags* flags_host = nullptr; // pinned
@@ -121,6 +180,86 @@ struct DeviceDem::Impl {
     wv.touch = wall_touch.data();
     wv.force_out = wall_force.data();
     return wv;
+  }
+
+  MeshesView mview() {
+    MeshesView mv;
+    mv.n = static_cast<int>(meshes.size());
+    for (int m = 0; m < mv.n; ++m) mv.m[m] = meshes[m]->view();
+    return mv;
+  }
+
+  // Mesh states after k = first .. first + count - 1 steps of this run into slots 0 .. count-1.
+  void put_mesh_states(long first, int count) {
+    const std::size_t nm = meshes.size();
+    if (nm == 0) return;
+    if (!mesh_state_fn)
+      throw RunError("DeviceDem: meshes were added but no mesh state function was set");
+    mesh_states_host.resize(nm * count);
+    for (int b = 0; b < count; ++b) mesh_state_fn(first + b, mesh_states_host.data() + b * nm);
+    mesh_states.resize(std::max<std::size_t>(mesh_states.size(), nm * kBatch));
+    PSTAC_CUDA_CHECK(cudaMemcpyAsync(mesh_states.data(), mesh_states_host.data(),
+                                     sizeof(MeshStepState) * nm * count, cudaMemcpyHostToDevice,
+                                     stream));
+  }
+
+  void move_meshes(int step, bool check) {
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+      if (meshes[m]->moves)
+        launch_move_mesh(meshes[m]->view(), mesh_states.data() + step * meshes.size() + m, sp,
+                         flags_dev.data(), step, check, stream);
+  }
+
+  // Candidates of every mesh for the particles in their new order (after the permutation).
+  void build_mesh_candidates() {
+    for (auto& mp : meshes) {
+      MeshBuffers& mb = *mp;
+      mb.cand_count.resize(n + 1);
+      mb.cand_offsets.resize(n + 1);
+      mb.tri_lo.resize(std::max(mb.shape.n_triangles, 1));
+      mb.tri_hi.resize(std::max(mb.shape.n_triangles, 1));
+      PSTAC_CUDA_CHECK(
+          cudaMemsetAsync(mb.cand_count.data(), 0, sizeof(std::int32_t) * (n + 1), stream));
+      launch_mesh_candidates(pview(n), mb.view(), sp, mb.tri_lo.data(), mb.tri_hi.data(),
+                             mb.cand_count.data(), nullptr, nullptr, stream);
+      std::size_t bytes = 0;
+      PSTAC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, bytes, mb.cand_count.data(),
+                                                     mb.cand_offsets.data(), n + 1, stream));
+      cub_temp.resize(std::max(bytes, cub_temp.size()));
+      PSTAC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(cub_temp.data(), bytes, mb.cand_count.data(),
+                                                     mb.cand_offsets.data(), n + 1, stream));
+      std::int32_t total = 0;
+      PSTAC_CUDA_CHECK(cudaMemcpyAsync(&total, mb.cand_offsets.data() + n, sizeof(std::int32_t),
+                                       cudaMemcpyDeviceToHost, stream));
+      PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+      mb.cand.resize(std::max(total, 1));
+      launch_mesh_candidates(pview(n), mb.view(), sp, mb.tri_lo.data(), mb.tri_hi.data(),
+                             mb.cand_count.data(), mb.cand_offsets.data(), mb.cand.data(), stream);
+      if (mb.shape.n_vertices > 0)
+        PSTAC_CUDA_CHECK(cudaMemcpyAsync(mb.built_vertices.data(), mb.vertices.data(),
+                                         sizeof(Vec3) * mb.shape.n_vertices,
+                                         cudaMemcpyDeviceToDevice, stream));
+      stats.mesh_candidates += total;
+    }
+  }
+
+  // Per-particle mesh arrays for n particles (springs start at zero).
+  void size_mesh_particles() {
+    for (auto& mp : meshes) {
+      MeshBuffers& mb = *mp;
+      mb.spring_count.resize(std::max(n, 1));
+      mb.spring_count.zero();
+      if (mb.history) {
+        mb.spring_key.resize(static_cast<std::size_t>(std::max(n, 1)) * kMeshSlots);
+        mb.spring_hist.resize(static_cast<std::size_t>(std::max(n, 1)) * kMeshSlots);
+      }
+      mb.force_out.resize(std::max(n, 1));
+      mb.torque_out.resize(std::max(n, 1));
+      mb.count_out.resize(std::max(n, 1));
+      mb.cand_offsets.resize(n + 1);
+      mb.cand_offsets.zero(); // no candidates until the first build
+    }
+    loads_valid = false;
   }
 
   void setup_grid() {
@@ -200,6 +339,20 @@ struct DeviceDem::Impl {
       }
       permute(wall_touch, tmp_u32, valid);
     }
+    for (auto& mp : meshes) {
+      MeshBuffers& mb = *mp;
+      if (!mb.history) continue;
+      permute(mb.spring_count, tmp_i32, valid);
+      DeviceBuffer<std::uint64_t> keys_tmp(mb.spring_key.size());
+      launch_gather_blocks(mb.spring_key.data(), keys_tmp.data(), order.data(), valid, kMeshSlots,
+                           stream);
+      mb.spring_key.swap(keys_tmp);
+      DeviceBuffer<dem::ContactHistory> hist_tmp(mb.spring_hist.size());
+      launch_gather_blocks(mb.spring_hist.data(), hist_tmp.data(), order.data(), valid, kMeshSlots,
+                           stream);
+      mb.spring_hist.swap(hist_tmp);
+      PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream)); // the temporaries die here
+    }
     stats.lost += old_n - valid;
     n = valid;
     x_build.resize(x.size());
@@ -260,6 +413,7 @@ struct DeviceDem::Impl {
       else
         list.touch.zero();
     }
+    build_mesh_candidates();
     have_list = true;
     ++stats.builds;
     since_build = 0;
@@ -280,6 +434,10 @@ struct DeviceDem::Impl {
                        std::to_string(k % sp.n_materials) +
                        " touch on the GPU but no [contact] section is given for the pair");
     }
+    if (flags_host->mesh_overflow != 0)
+      throw RunError("a particle (gid low word " + std::to_string(flags_host->mesh_overflow - 1) +
+                     ") touches one mesh at more than " + std::to_string(kMeshSlots) +
+                     " points on the GPU (the device limit of contacts per particle and mesh)");
     if (flags_host->nonfinite != 0)
       throw RunError("a particle (gid low word " + std::to_string(flags_host->nonfinite_gid_lo) +
                      ") has a non-finite velocity on the GPU: the time step is too large for "
@@ -288,8 +446,14 @@ struct DeviceDem::Impl {
 
   void forces(int step, bool kick, bool wall_out) {
     if (wall_out && n_walls > 0) wall_force.resize(static_cast<std::size_t>(n_walls) * n);
-    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick, wall_out,
-                  stream);
+    const bool with_meshes = !meshes.empty();
+    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick && !with_meshes,
+                  wall_out, stream);
+    if (with_meshes) {
+      launch_mesh_forces(pview(n), mview(), mesh_states.data() + step * meshes.size(),
+                         pairs_dev.data(), sp, flags_dev.data(), step, kick, wall_out, stream);
+      if (wall_out) loads_valid = true;
+    }
   }
 
   void run(long steps) {
@@ -298,6 +462,9 @@ struct DeviceDem::Impl {
     PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
     set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
     if (!forces_valid) {
+      reset_exceeded();
+      put_mesh_states(0, 1); // the meshes where they are at the start of this run
+      move_meshes(0, false);
       rebuild();
       reset_exceeded();
       forces(0, false, steps == 0);
@@ -316,10 +483,14 @@ struct DeviceDem::Impl {
         }
       }
       reset_exceeded();
+      put_mesh_states(done + 1, static_cast<int>(batch));
       const bool check = !settings.interval_rebuild;
       for (int b = 0; b < batch; ++b) {
         launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), b, check, stream);
         if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
+        // A mesh that moved skin/2 always triggers a rebuild (also with interval rebuilds:
+        // its candidates would be incomplete).
+        move_meshes(b, true);
         if (rebuild_due && b == batch - 1) break;
         forces(b, true, done + b + 1 == steps);
       }
@@ -331,6 +502,7 @@ struct DeviceDem::Impl {
         since_build += last + 1;
         rebuild();
         reset_exceeded();
+        put_mesh_states(done + last + 1, 1); // slot 0: the state of the step evaluated again
         forces(0, true, done + last + 1 == steps);
         read_flags();
         done += last + 1;
@@ -375,6 +547,7 @@ DeviceDem::DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParam
                      std::to_string(walls.size()));
   PSTAC_CUDA_CHECK(cudaStreamCreateWithFlags(&m.stream, cudaStreamNonBlocking));
   set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
+  m.pairs_dev.upload(pairs);
   m.n_walls = static_cast<int>(walls.size());
   m.walls.upload(walls);
   for (const dem::Wall& w : walls)
@@ -420,9 +593,91 @@ void DeviceDem::upload(const dem::ParticleStore& p) {
     m.wall_touch.resize(m.n);
     m.wall_touch.zero();
   }
+  m.size_mesh_particles();
   m.setup_grid();
   m.have_list = false;
   m.forces_valid = false;
+}
+
+void DeviceDem::add_mesh(const mesh::MeshView& reference, const mesh::MeshView& current,
+                         int material, bool moves) {
+  Impl& m = *impl_;
+  if (m.meshes.size() >= static_cast<std::size_t>(kMaxMeshes))
+    throw InputError("the CUDA backend supports at most " + std::to_string(kMaxMeshes) + " meshes");
+  if (reference.n_vertices != current.n_vertices || reference.n_triangles != current.n_triangles)
+    throw RunError("DeviceDem::add_mesh: reference and current meshes differ in size");
+  if (material < 0 || material >= m.sp.n_materials)
+    throw InputError("mesh material index " + std::to_string(material) + " out of range");
+  auto mb = std::make_unique<MeshBuffers>();
+  mb->shape.n_vertices = current.n_vertices;
+  mb->shape.n_triangles = current.n_triangles;
+  mb->shape.n_edges = current.n_edges;
+  mb->material = material;
+  mb->moves = moves;
+  // As MeshBody: springs only when a pair with this mesh's material reads them.
+  for (int k = 0; k < m.sp.n_materials; ++k) {
+    const dem::PairParams& pp = m.pairs[k * m.sp.n_materials + material];
+    mb->history = mb->history || pp.tangential == dem::TangentialLaw::History ||
+                  pp.rolling == dem::RollingLaw::ElasticPlastic;
+  }
+  const std::size_t nv = current.n_vertices, nt = current.n_triangles, ne = current.n_edges;
+  upload_span(mb->ref_vertices, reference.vertices, nv);
+  upload_span(mb->vertices, current.vertices, nv);
+  upload_span(mb->built_vertices, current.vertices, nv);
+  upload_span(mb->normals, current.normals, nt);
+  upload_span(mb->triangles, current.triangles, 3 * nt);
+  upload_span(mb->triangle_edges, current.triangle_edges, 3 * nt);
+  upload_span(mb->edges, current.edges, ne);
+  upload_span(mb->edge_offsets, current.edge_offsets, ne + 1);
+  upload_span(mb->edge_triangles, current.edge_triangles,
+              static_cast<std::size_t>(current.edge_offsets[ne]));
+  upload_span(mb->vertex_offsets, current.vertex_offsets, nv + 1);
+  upload_span(mb->vertex_triangles, current.vertex_triangles,
+              static_cast<std::size_t>(current.vertex_offsets[nv]));
+  m.meshes.push_back(std::move(mb));
+  m.size_mesh_particles();
+  m.forces_valid = false;
+}
+
+int DeviceDem::mesh_count() const {
+  return static_cast<int>(impl_->meshes.size());
+}
+
+void DeviceDem::set_mesh_states(MeshStateFn fn) {
+  impl_->mesh_state_fn = std::move(fn);
+}
+
+std::vector<MeshLoad> DeviceDem::mesh_loads() const {
+  Impl& m = *impl_;
+  std::vector<MeshLoad> out(m.meshes.size());
+  if (m.meshes.empty() || m.n == 0 || !m.loads_valid) return out;
+  DeviceBuffer<Vec3> sum(2);
+  DeviceBuffer<long long> count(1);
+  std::size_t bytes = 0, bytes2 = 0;
+  MeshBuffers& m0 = *m.meshes[0];
+  PSTAC_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, m0.force_out.data(), sum.data(), m.n,
+                                             Vec3Sum{}, Vec3{}, m.stream));
+  PSTAC_CUDA_CHECK(
+      cub::DeviceReduce::Sum(nullptr, bytes2, m0.count_out.data(), count.data(), m.n, m.stream));
+  DeviceBuffer<unsigned char> temp(std::max(bytes, bytes2));
+  for (std::size_t k = 0; k < m.meshes.size(); ++k) {
+    MeshBuffers& mb = *m.meshes[k];
+    std::size_t b = temp.size();
+    PSTAC_CUDA_CHECK(cub::DeviceReduce::Reduce(temp.data(), b, mb.force_out.data(), sum.data(), m.n,
+                                               Vec3Sum{}, Vec3{}, m.stream));
+    b = temp.size();
+    PSTAC_CUDA_CHECK(cub::DeviceReduce::Reduce(temp.data(), b, mb.torque_out.data(), sum.data() + 1,
+                                               m.n, Vec3Sum{}, Vec3{}, m.stream));
+    b = temp.size();
+    PSTAC_CUDA_CHECK(
+        cub::DeviceReduce::Sum(temp.data(), b, mb.count_out.data(), count.data(), m.n, m.stream));
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+    const std::vector<Vec3> s = sum.to_host();
+    out[k].force = s[0];
+    out[k].torque = s[1];
+    out[k].contacts = count.to_host()[0];
+  }
+  return out;
 }
 
 void DeviceDem::run(long steps) {
@@ -437,8 +692,8 @@ template <class Impl> void copy_slots(const Impl& m, int first, int count, dem::
     using T = typename std::remove_reference_t<decltype(vec)>::value_type;
     vec.resize(count);
     if (count > 0)
-      PSTAC_CUDA_CHECK(cudaMemcpy(vec.data(), buf.data() + first, sizeof(T) * count,
-                                  cudaMemcpyDeviceToHost));
+      PSTAC_CUDA_CHECK(
+          cudaMemcpy(vec.data(), buf.data() + first, sizeof(T) * count, cudaMemcpyDeviceToHost));
   };
   get(m.gid, p.gid);
   get(m.x, p.x);

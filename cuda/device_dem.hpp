@@ -5,8 +5,11 @@
 #include "dem/domain.hpp"
 #include "dem/particles.hpp"
 #include "dem/walls.hpp"
+#include "device_views.hpp" // MeshStepState, MeshLoad, mesh limits
+#include "mesh/mesh_filter.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -27,6 +30,7 @@ struct DeviceStats {
   long lost = 0;             // particles removed for leaving the domain
   long neighbor_entries = 0; // entries of the full list at the last build (2 per pair)
   int neighbor_capacity = 0; // longest row at the last build (ELL width)
+  long mesh_candidates = 0;  // candidate triangles summed over builds and meshes
 };
 
 // The same velocity-Verlet step as dem::Solver, for one rank that owns every particle:
@@ -41,6 +45,22 @@ public:
   ~DeviceDem();
   DeviceDem(const DeviceDem&) = delete;
   DeviceDem& operator=(const DeviceDem&) = delete;
+
+  // Adds a rigid triangle mesh (before upload()). `reference` is the mesh at the pose of
+  // MeshStepState::pose = identity (t = 0), `current` the same mesh at its pose now (same
+  // topology); both are host views, copied. `moves`: false for a body that never leaves
+  // `current` (no per-step transform). Contacts: mesh_filter.hpp's filter on each particle's
+  // candidate triangles, then sphere_wall_contact() + contact_force() with the pair
+  // (particle material, `material`), as MeshBody::add_forces().
+  void add_mesh(const mesh::MeshView& reference, const mesh::MeshView& current, int material,
+                bool moves);
+  int mesh_count() const;
+  // Called by run() for the state of every mesh after k steps of that run (k = 0: at its
+  // start), out[m] for mesh m; k increases within a batch but may step back after a rebuild.
+  using MeshStateFn = std::function<void(long k, MeshStepState* out)>;
+  void set_mesh_states(MeshStateFn fn);
+  // The load on each mesh during the last step of the last run() (deterministic reduction).
+  std::vector<MeshLoad> mesh_loads() const;
 
   // Replaces the device state by `p` (forces are recomputed; contact histories start at zero).
   void upload(const dem::ParticleStore& p);

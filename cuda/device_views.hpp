@@ -6,6 +6,8 @@
 #include "dem/domain.hpp"
 #include "dem/particles.hpp" // flag bits (kFixed, kGhost)
 #include "dem/walls.hpp"
+#include "mesh/mesh_filter.hpp"
+#include "mesh/pose.hpp"
 
 #include <cstdint>
 
@@ -55,6 +57,47 @@ struct WallView {
   Vec3* force_out = nullptr;      // [w * n + i]: -F on wall w by i, written only when asked
 };
 
+// Where a rigid mesh is at one step (the host evaluates the motion, a function of time).
+struct MeshStepState {
+  mesh::Pose pose;              // current vertex = pose.apply(reference vertex)
+  mesh::RigidVelocity velocity; // surface velocity of the body
+  Vec3 torque_point;            // the torque on the body is taken about this point
+  double point_tolerance = 0.0; // of the mesh at this pose (TriMesh::point_tolerance())
+};
+
+// Force and torque of the particles ON a mesh during one step, and its contact count.
+struct MeshLoad {
+  Vec3 force, torque;
+  long contacts = 0;
+};
+
+// Limits of the device mesh path.
+constexpr int kMaxMeshes = 8;
+// Contacts of one particle with one mesh after the filter (and so its springs on that mesh).
+constexpr int kMeshSlots = 8;
+
+// One mesh on the device: geometry at the current step (vertices and normals rewritten each
+// step from the reference for a moving mesh), candidates per owned particle (CSR, ascending
+// triangle ids), springs per particle ([i * kMeshSlots + s], keyed by feature), loads.
+struct MeshDeviceView {
+  mesh::MeshView geo; // current geometry; geo.point_tolerance is replaced by the step's
+  const Vec3* ref_vertices = nullptr;
+  Vec3* vertices = nullptr; // the same arrays as geo.vertices / geo.normals, writable
+  Vec3* normals = nullptr;
+  Vec3* built_vertices = nullptr; // at the last candidate build
+  int material = 0;
+  bool moves = false;
+  bool history = false; // some pair with this mesh keeps a spring
+  const std::int32_t* cand_offsets = nullptr;
+  const std::int32_t* cand = nullptr;
+  std::int32_t* spring_count = nullptr;
+  std::uint64_t* spring_key = nullptr;
+  dem::ContactHistory* spring_hist = nullptr;
+  Vec3* force_out = nullptr; // per particle, written only when asked
+  Vec3* torque_out = nullptr;
+  std::int32_t* count_out = nullptr;
+};
+
 // Settings of one step, identical for every particle.
 struct StepParams {
   dem::Domain domain;
@@ -77,6 +120,7 @@ struct DeviceFlags {
   int nonfinite_gid_lo; // low word of a gid with a non-finite velocity (valid if nonfinite)
   int nonfinite;        // step number + 1 of a non-finite velocity, 0 if none
   int undefined_pair;   // 1 + mi * n_materials + mj of a pair used but not defined, 0 if none
+  int mesh_overflow;    // 1 + gid low word of a particle with > kMeshSlots contacts on a mesh
 };
 
 } // namespace pstac::cuda

@@ -71,6 +71,29 @@ void launch_history_remap(const NeighborView& old_nl, const std::int64_t* old_gi
                           const NeighborView& new_nl, const std::int64_t* new_gid,
                           const std::int32_t* order, int n, bool rolling, cudaStream_t s);
 
+// mesh_forces.cu. Every mesh of the run, by value (at most kMaxMeshes).
+struct MeshesView {
+  int n = 0;
+  MeshDeviceView m[kMaxMeshes];
+};
+// Re-poses a moving mesh to *state (vertices from the reference, then face normals); with
+// `check`, records in flags->exceeded_step the step if a vertex moved more than skin/2 since
+// the candidate build. Same guard as launch_kick_drift.
+void launch_move_mesh(const MeshDeviceView& m, const MeshStepState* state, const StepParams& sp,
+                      DeviceFlags* flags, int step, bool check, cudaStream_t s);
+// Candidate triangles of every owned particle: with out null, the triangle boxes into
+// tri_lo/tri_hi and the counts into count; then, with offsets (exclusive sums of the counts),
+// the rows into out (ascending triangle ids).
+void launch_mesh_candidates(const ParticleView& p, const MeshDeviceView& m, const StepParams& sp,
+                            Vec3* tri_lo, Vec3* tri_hi, std::int32_t* count,
+                            const std::int32_t* offsets, std::int32_t* out, cudaStream_t s);
+// Adds the mesh contacts of step `step` to the forces launch_forces() wrote (launched with
+// kick = false), then does the second half kick when `kick`. states[m]: mesh m at this step.
+// When `load_out`, writes each particle's load on each mesh (force_out, torque_out, count_out).
+void launch_mesh_forces(const ParticleView& p, const MeshesView& mv, const MeshStepState* states,
+                        const dem::PairParams* pairs, const StepParams& sp, DeviceFlags* flags,
+                        int step, bool kick, bool load_out, cudaStream_t s);
+
 } // namespace pstac::cuda
 
 namespace pstac::cuda {

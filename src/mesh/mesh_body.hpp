@@ -57,6 +57,13 @@ public:
   const Vec3& force() const { return total_force_; }
   const Vec3& torque() const { return total_torque_; }
   Vec3 torque_point() const { return motion_->pose().apply(torque_point_ref_); }
+  // The load of the last step when another engine (the GPU backend) stepped the particles:
+  // sets what local_force(), local_torque() and contact_count() report (reduce() sums it).
+  void set_step_load(const Vec3& force, const Vec3& torque, std::size_t contacts) {
+    local_force_ = force;
+    local_torque_ = torque;
+    contacts_ = contacts;
+  }
   long search_builds() const { return search_.builds(); }
   std::size_t contact_count() const { return contacts_; } // this rank, last step
   std::size_t stored_springs() const { return history_.size(); }

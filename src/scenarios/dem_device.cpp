@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "dem/gather.hpp"
+#include "mesh/mesh_body.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -22,14 +23,39 @@ public:
       : solver_(solver), device_(device),
         dev_(solver.domain(), solver.materials().pairs, solver.materials().count(), solver.walls(),
              settings(solver.settings())) {
+    // Meshes (select_backend has checked that every contributor is a mesh whose motion is a
+    // function of time): the device holds their geometry, the host keeps evaluating their
+    // motions and hands the device each step's pose.
+    for (const auto& c : solver.contributors()) {
+      auto* body = dynamic_cast<mesh::MeshBody*>(c.get());
+      bodies_.push_back(body);
+      dev_.add_mesh(body->reference().view(), body->mesh().view(), body->material(),
+                    body->motion().moves());
+    }
+    if (!bodies_.empty())
+      dev_.set_mesh_states([this](long k, cuda::MeshStepState* out) { mesh_states(k, out); });
     dev_.upload(dem::owned_particles(solver)); // not the ghosts (periodic images)
   }
 
   void step(long n) override {
+    // The times of this stretch, summed step by step as dem::Solver::step() does.
+    const double dt = solver_.settings().dt;
+    times_.assign(1, solver_.time);
+    for (long k = 1; k <= n; ++k) times_.push_back(times_.back() + dt);
+    posed_ = -1;
     dev_.run(n);
-    solver_.time += n * solver_.settings().dt;
+    solver_.time = times_[n];
     solver_.steps += n;
     solver_.walls() = dev_.walls();
+    if (!bodies_.empty()) {
+      // The bodies where the CPU would leave them, with the load of the last step.
+      if (posed_ != n)
+        for (mesh::MeshBody* b : bodies_) b->advance(times_[n], dt);
+      const std::vector<cuda::MeshLoad> loads = dev_.mesh_loads();
+      for (std::size_t m = 0; m < bodies_.size(); ++m)
+        bodies_[m]->set_step_load(loads[m].force, loads[m].torque,
+                                  static_cast<std::size_t>(loads[m].contacts));
+    }
     fresh_ = false;
   }
   const dem::ParticleStore& particles() override {
@@ -62,6 +88,21 @@ public:
   std::string device() const override { return cuda::device_description(device_); }
 
 private:
+  // Every mesh after k steps of the current stretch (MeshBody::advance(): the CPU's pose,
+  // surface velocity, torque point and point tolerance at that time).
+  void mesh_states(long k, cuda::MeshStepState* out) {
+    if (k != posed_)
+      for (mesh::MeshBody* b : bodies_) b->advance(times_.at(k), solver_.settings().dt);
+    posed_ = k;
+    for (std::size_t m = 0; m < bodies_.size(); ++m) {
+      const mesh::MeshBody& b = *bodies_[m];
+      out[m].pose = b.motion().pose();
+      out[m].velocity = b.motion().velocity();
+      out[m].torque_point = b.torque_point();
+      out[m].point_tolerance = b.mesh().point_tolerance();
+    }
+  }
+
   static cuda::DeviceSettings settings(const dem::SolverSettings& s) {
     cuda::DeviceSettings d;
     d.dt = s.dt;
@@ -76,6 +117,9 @@ private:
   dem::Solver& solver_;
   int device_;
   cuda::DeviceDem dev_;
+  std::vector<mesh::MeshBody*> bodies_; // the solver's contributors, in order
+  std::vector<double> times_;           // solver time after k steps of the current stretch
+  long posed_ = -1;                     // k the bodies were last advanced to
   dem::ParticleStore state_;
   bool fresh_ = false;
 };
@@ -108,8 +152,20 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
   why = "this pstac was built without CUDA (configure where nvcc is found, "
         "PSTAC_ENABLE_CUDA=ON)";
 #endif
-  if (why.empty() && !solver.contributors().empty())
-    why = "meshes ([mesh.*]) are not on the device yet";
+  for (const auto& c : solver.contributors()) {
+    if (!why.empty()) break;
+    const auto* body = dynamic_cast<const mesh::MeshBody*>(c.get());
+    if (!body)
+      why = "the body " + c->name() + " is not a mesh and has no device path";
+    else if (body->motion().needs_load())
+      why = "mesh '" + body->name() +
+            "' has a force-controlled motion (its pose depends on the load), which the device "
+            "path does not integrate";
+  }
+#if PSTAC_WITH_CUDA
+  if (why.empty() && solver.contributors().size() > static_cast<std::size_t>(cuda::kMaxMeshes))
+    why = "more than " + std::to_string(cuda::kMaxMeshes) + " meshes";
+#endif
   if (why.empty() && solver.inserting())
     why = "insertion after the start (pour) is not on the device yet";
   if (!why.empty()) {

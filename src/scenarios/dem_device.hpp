@@ -33,8 +33,12 @@ public:
 // Resolves `backend` ("auto", "cpu", "cuda") for this run. Returns a stepper holding the
 // solver's current particles on the GPU (local rank modulo visible devices) when it resolves
 // to cuda, nullptr for the CPU path. backend = cuda throws InputError when no GPU is visible,
-// the build has no CUDA, or the run needs what the device path lacks (meshes, insertion
-// after the start); auto then runs on the CPU and says why (rank 0, when `verbose`). Runs on
+// the build has no CUDA, or the run needs what the device path lacks (force-controlled mesh
+// motions, more than 8 meshes, insertion after the start); auto then runs on the CPU and says
+// why (rank 0, when `verbose`). Meshes with prescribed motions run on the device: the stepper
+// evaluates their motions on the host, and after every step(n) each MeshBody reports the
+// force and torque of the last step (local_force(), then force() after reduce()), as on the
+// CPU. Runs on
 // more than one rank use the CPU until the device halo exchange is wired to MPI.
 std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::Solver& solver,
                                               MPI_Comm comm, bool verbose);

@@ -58,7 +58,8 @@ void add_dem_schema(config::Schema& schema) {
       key("seed", Type::Integer, Dim::None, "1", "Seed of every random number stream.", 0, 1e18),
       choice("backend", {"auto", "cpu", "cuda"}, "auto",
              "Where the particles are stepped. auto: on a GPU when one is visible and the run "
-             "allows it (one rank, no meshes, no insertion after the start), else on the CPU; "
+             "allows it (one rank, no force-controlled mesh motion, no insertion after the start), "
+             "else on the CPU; "
              "cuda: on a GPU or an error saying why not; cpu: on the CPU."),
   };
 
