@@ -15,6 +15,12 @@ add_executable(test_device_agreement test_device_agreement.cpp)
 target_link_libraries(test_device_agreement PRIVATE pstac_cuda pstac_dem pstac_options)
 add_test(NAME gpu/cpu_gpu_agreement COMMAND test_device_agreement)
 
+# Moving meshes on the device (select_backend's stepper) against the CPU's MeshBody.
+add_executable(test_device_mesh test_device_mesh.cpp)
+target_link_libraries(test_device_mesh PRIVATE pstac_cuda pstac_scenarios pstac_mesh pstac_options)
+target_include_directories(test_device_mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME gpu/cpu_gpu_mesh_agreement COMMAND test_device_mesh)
+
 set_tests_properties(gpu/contact_force_agreement gpu/neighbor_list_brute_force
-                     gpu/halo_pack_unpack gpu/cpu_gpu_agreement
+                     gpu/halo_pack_unpack gpu/cpu_gpu_agreement gpu/cpu_gpu_mesh_agreement
                      PROPERTIES LABELS "gpu;unit" SKIP_RETURN_CODE 77)
