@@ -14,16 +14,17 @@
 #include <cstdlib>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
+#include <cub/device/device_scan.cuh>
 #include <string>
 
 namespace pstac::cuda {
 
 namespace {
 
-// Steps launched before the host looks at the flags. Steps after a rebuild request are
-// launched but return at once; a larger batch hides launch latency, a smaller wastes fewer
-// launches per rebuild.
-constexpr int kBatch = 32;
+using detail::kBatch;
+using detail::ListBuffers;
+using detail::MeshBuffers;
+using detail::Vec3Sum;
 
 __global__ void count_valid_kernel(const std::int32_t* key, int n, int cells, int* valid) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -32,9 +33,61 @@ __global__ void count_valid_kernel(const std::int32_t* key, int n, int cells, in
   if (i == 0 && key[0] >= cells) *valid = 0;
 }
 
-using detail::Vec3Sum;
+template <class T> void upload_span(DeviceBuffer<T>& b, const T* p, std::size_t n) {
+  b.upload(std::vector<T>(p, p + n));
+}
 
 } // namespace
+
+void DeviceDem::Impl::build_mesh_candidates() {
+  for (auto& mp : meshes) {
+    MeshBuffers& mb = *mp;
+    mb.cand_count.resize(n + 1);
+    mb.cand_offsets.resize(n + 1);
+    mb.tri_lo.resize(std::max(mb.shape.n_triangles, 1));
+    mb.tri_hi.resize(std::max(mb.shape.n_triangles, 1));
+    PSTAC_CUDA_CHECK(
+        cudaMemsetAsync(mb.cand_count.data(), 0, sizeof(std::int32_t) * (n + 1), stream));
+    launch_mesh_candidates(pview(n), mb.view(), sp, mb.tri_lo.data(), mb.tri_hi.data(),
+                           mb.cand_count.data(), nullptr, nullptr, stream);
+    std::size_t bytes = 0;
+    PSTAC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(nullptr, bytes, mb.cand_count.data(),
+                                                   mb.cand_offsets.data(), n + 1, stream));
+    cub_temp.resize(std::max(bytes, cub_temp.size()));
+    PSTAC_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(cub_temp.data(), bytes, mb.cand_count.data(),
+                                                   mb.cand_offsets.data(), n + 1, stream));
+    std::int32_t total = 0;
+    PSTAC_CUDA_CHECK(cudaMemcpyAsync(&total, mb.cand_offsets.data() + n, sizeof(std::int32_t),
+                                     cudaMemcpyDeviceToHost, stream));
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+    mb.cand.resize(std::max(total, 1));
+    launch_mesh_candidates(pview(n), mb.view(), sp, mb.tri_lo.data(), mb.tri_hi.data(),
+                           mb.cand_count.data(), mb.cand_offsets.data(), mb.cand.data(), stream);
+    if (mb.shape.n_vertices > 0)
+      PSTAC_CUDA_CHECK(cudaMemcpyAsync(mb.built_vertices.data(), mb.vertices.data(),
+                                       sizeof(Vec3) * mb.shape.n_vertices, cudaMemcpyDeviceToDevice,
+                                       stream));
+    stats.mesh_candidates += total;
+  }
+}
+
+void DeviceDem::Impl::size_mesh_particles() {
+  for (auto& mp : meshes) {
+    MeshBuffers& mb = *mp;
+    mb.spring_count.resize(std::max(n, 1));
+    mb.spring_count.zero();
+    if (mb.history) {
+      mb.spring_key.resize(static_cast<std::size_t>(std::max(n, 1)) * kMeshSlots);
+      mb.spring_hist.resize(static_cast<std::size_t>(std::max(n, 1)) * kMeshSlots);
+    }
+    mb.force_out.resize(std::max(n, 1));
+    mb.torque_out.resize(std::max(n, 1));
+    mb.count_out.resize(std::max(n, 1));
+    mb.cand_offsets.resize(n + 1);
+    mb.cand_offsets.zero(); // no candidates until the first build
+  }
+  loads_valid = false;
+}
 
 void DeviceDem::Impl::rebuild() {
   const int cells = grid.cells();
@@ -90,6 +143,20 @@ void DeviceDem::Impl::rebuild() {
       wall_hist_r.swap(tmp_vec);
     }
     permute(wall_touch, tmp_u32, valid);
+  }
+  for (auto& mp : meshes) {
+    MeshBuffers& mb = *mp;
+    if (!mb.history) continue;
+    permute(mb.spring_count, tmp_i32, valid);
+    DeviceBuffer<std::uint64_t> keys_tmp(mb.spring_key.size());
+    launch_gather_blocks(mb.spring_key.data(), keys_tmp.data(), order.data(), valid, kMeshSlots,
+                         stream);
+    mb.spring_key.swap(keys_tmp);
+    DeviceBuffer<dem::ContactHistory> hist_tmp(mb.spring_hist.size());
+    launch_gather_blocks(mb.spring_hist.data(), hist_tmp.data(), order.data(), valid, kMeshSlots,
+                         stream);
+    mb.spring_hist.swap(hist_tmp);
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream)); // the temporaries die here
   }
   stats.lost += old_n - valid;
   n = valid;
@@ -150,6 +217,7 @@ void DeviceDem::Impl::rebuild() {
     else
       list.touch.zero();
   }
+  build_mesh_candidates();
   have_list = true;
   ++stats.builds;
   since_build = 0;
@@ -164,6 +232,9 @@ void DeviceDem::Impl::run(long steps) {
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
   set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
   if (!forces_valid) {
+    reset_exceeded();
+    put_mesh_states(0, 1); // the meshes where they are at the start of this run
+    move_meshes(0, false);
     rebuild();
     reset_exceeded();
     forces(0, false, steps == 0);
@@ -182,10 +253,14 @@ void DeviceDem::Impl::run(long steps) {
       }
     }
     reset_exceeded();
+    put_mesh_states(done + 1, static_cast<int>(batch));
     const bool check = !settings.interval_rebuild;
     for (int b = 0; b < batch; ++b) {
       launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), b, check, stream);
       if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
+      // A mesh that moved skin/2 always triggers a rebuild (also with interval rebuilds:
+      // its candidates would be incomplete).
+      move_meshes(b, true);
       if (rebuild_due && b == batch - 1) break;
       forces(b, true, done + b + 1 == steps);
     }
@@ -197,6 +272,7 @@ void DeviceDem::Impl::run(long steps) {
       since_build += last + 1;
       rebuild();
       reset_exceeded();
+      put_mesh_states(done + last + 1, 1); // slot 0: the state of the step evaluated again
       forces(0, true, done + last + 1 == steps);
       read_flags();
       done += last + 1;
@@ -240,6 +316,7 @@ DeviceDem::DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParam
                      std::to_string(walls.size()));
   PSTAC_CUDA_CHECK(cudaStreamCreateWithFlags(&m.stream, cudaStreamNonBlocking));
   set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
+  m.pairs_dev.upload(pairs);
   m.n_walls = static_cast<int>(walls.size());
   m.walls.upload(walls);
   for (const dem::Wall& w : walls)
@@ -285,9 +362,91 @@ void DeviceDem::upload(const dem::ParticleStore& p) {
     m.wall_touch.resize(m.n);
     m.wall_touch.zero();
   }
+  m.size_mesh_particles();
   m.setup_grid();
   m.have_list = false;
   m.forces_valid = false;
+}
+
+void DeviceDem::add_mesh(const mesh::MeshView& reference, const mesh::MeshView& current,
+                         int material, bool moves) {
+  Impl& m = *impl_;
+  if (m.meshes.size() >= static_cast<std::size_t>(kMaxMeshes))
+    throw InputError("the CUDA backend supports at most " + std::to_string(kMaxMeshes) + " meshes");
+  if (reference.n_vertices != current.n_vertices || reference.n_triangles != current.n_triangles)
+    throw RunError("DeviceDem::add_mesh: reference and current meshes differ in size");
+  if (material < 0 || material >= m.sp.n_materials)
+    throw InputError("mesh material index " + std::to_string(material) + " out of range");
+  auto mb = std::make_unique<MeshBuffers>();
+  mb->shape.n_vertices = current.n_vertices;
+  mb->shape.n_triangles = current.n_triangles;
+  mb->shape.n_edges = current.n_edges;
+  mb->material = material;
+  mb->moves = moves;
+  // As MeshBody: springs only when a pair with this mesh's material reads them.
+  for (int k = 0; k < m.sp.n_materials; ++k) {
+    const dem::PairParams& pp = m.pairs[k * m.sp.n_materials + material];
+    mb->history = mb->history || pp.tangential == dem::TangentialLaw::History ||
+                  pp.rolling == dem::RollingLaw::ElasticPlastic;
+  }
+  const std::size_t nv = current.n_vertices, nt = current.n_triangles, ne = current.n_edges;
+  upload_span(mb->ref_vertices, reference.vertices, nv);
+  upload_span(mb->vertices, current.vertices, nv);
+  upload_span(mb->built_vertices, current.vertices, nv);
+  upload_span(mb->normals, current.normals, nt);
+  upload_span(mb->triangles, current.triangles, 3 * nt);
+  upload_span(mb->triangle_edges, current.triangle_edges, 3 * nt);
+  upload_span(mb->edges, current.edges, ne);
+  upload_span(mb->edge_offsets, current.edge_offsets, ne + 1);
+  upload_span(mb->edge_triangles, current.edge_triangles,
+              static_cast<std::size_t>(current.edge_offsets[ne]));
+  upload_span(mb->vertex_offsets, current.vertex_offsets, nv + 1);
+  upload_span(mb->vertex_triangles, current.vertex_triangles,
+              static_cast<std::size_t>(current.vertex_offsets[nv]));
+  m.meshes.push_back(std::move(mb));
+  m.size_mesh_particles();
+  m.forces_valid = false;
+}
+
+int DeviceDem::mesh_count() const {
+  return static_cast<int>(impl_->meshes.size());
+}
+
+void DeviceDem::set_mesh_states(MeshStateFn fn) {
+  impl_->mesh_state_fn = std::move(fn);
+}
+
+std::vector<MeshLoad> DeviceDem::mesh_loads() const {
+  Impl& m = *impl_;
+  std::vector<MeshLoad> out(m.meshes.size());
+  if (m.meshes.empty() || m.n == 0 || !m.loads_valid) return out;
+  DeviceBuffer<Vec3> sum(2);
+  DeviceBuffer<long long> count(1);
+  std::size_t bytes = 0, bytes2 = 0;
+  MeshBuffers& m0 = *m.meshes[0];
+  PSTAC_CUDA_CHECK(cub::DeviceReduce::Reduce(nullptr, bytes, m0.force_out.data(), sum.data(), m.n,
+                                             Vec3Sum{}, Vec3{}, m.stream));
+  PSTAC_CUDA_CHECK(
+      cub::DeviceReduce::Sum(nullptr, bytes2, m0.count_out.data(), count.data(), m.n, m.stream));
+  DeviceBuffer<unsigned char> temp(std::max(bytes, bytes2));
+  for (std::size_t k = 0; k < m.meshes.size(); ++k) {
+    MeshBuffers& mb = *m.meshes[k];
+    std::size_t b = temp.size();
+    PSTAC_CUDA_CHECK(cub::DeviceReduce::Reduce(temp.data(), b, mb.force_out.data(), sum.data(), m.n,
+                                               Vec3Sum{}, Vec3{}, m.stream));
+    b = temp.size();
+    PSTAC_CUDA_CHECK(cub::DeviceReduce::Reduce(temp.data(), b, mb.torque_out.data(), sum.data() + 1,
+                                               m.n, Vec3Sum{}, Vec3{}, m.stream));
+    b = temp.size();
+    PSTAC_CUDA_CHECK(
+        cub::DeviceReduce::Sum(temp.data(), b, mb.count_out.data(), count.data(), m.n, m.stream));
+    PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+    const std::vector<Vec3> s = sum.to_host();
+    out[k].force = s[0];
+    out[k].torque = s[1];
+    out[k].contacts = count.to_host()[0];
+  }
+  return out;
 }
 
 void DeviceDem::run(long steps) {

@@ -10,11 +10,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace pstac::cuda {
 
 namespace detail {
+
+// Steps launched before the host looks at the flags. Steps after a rebuild request are
+// launched but return at once; a larger batch hides launch latency, a smaller wastes fewer
+// launches per rebuild.
+constexpr int kBatch = 32;
 
 struct Vec3Sum {
   __host__ __device__ Vec3 operator()(const Vec3& a, const Vec3& b) const { return a + b; }
@@ -34,6 +41,53 @@ struct ListBuffers {
     v.hist_t = hist_t.data();
     v.hist_r = hist_r.data();
     v.touch = touch.data();
+    return v;
+  }
+};
+
+// One mesh's device arrays (geometry, candidates, springs, per-particle loads).
+struct MeshBuffers {
+  mesh::MeshView shape; // counts only (n_vertices, n_triangles, n_edges)
+  int material = 0;
+  bool moves = false, history = false;
+  DeviceBuffer<Vec3> ref_vertices, vertices, normals, built_vertices, tri_lo, tri_hi;
+  DeviceBuffer<int> triangles, triangle_edges, edge_offsets, edge_triangles, vertex_offsets,
+      vertex_triangles;
+  DeviceBuffer<mesh::MeshEdge> edges;
+  DeviceBuffer<std::int32_t> cand_count, cand_offsets, cand;
+  DeviceBuffer<std::int32_t> spring_count;
+  DeviceBuffer<std::uint64_t> spring_key;
+  DeviceBuffer<dem::ContactHistory> spring_hist;
+  DeviceBuffer<Vec3> force_out, torque_out;
+  DeviceBuffer<std::int32_t> count_out;
+
+  MeshDeviceView view() {
+    MeshDeviceView v;
+    v.geo = shape;
+    v.geo.vertices = vertices.data();
+    v.geo.triangles = triangles.data();
+    v.geo.normals = normals.data();
+    v.geo.triangle_edges = triangle_edges.data();
+    v.geo.edges = edges.data();
+    v.geo.edge_offsets = edge_offsets.data();
+    v.geo.edge_triangles = edge_triangles.data();
+    v.geo.vertex_offsets = vertex_offsets.data();
+    v.geo.vertex_triangles = vertex_triangles.data();
+    v.ref_vertices = ref_vertices.data();
+    v.vertices = vertices.data();
+    v.normals = normals.data();
+    v.built_vertices = built_vertices.data();
+    v.material = material;
+    v.moves = moves;
+    v.history = history;
+    v.cand_offsets = cand_offsets.data();
+    v.cand = cand.data();
+    v.spring_count = spring_count.data();
+    v.spring_key = spring_key.data();
+    v.spring_hist = spring_hist.data();
+    v.force_out = force_out.data();
+    v.torque_out = torque_out.data();
+    v.count_out = count_out.data();
     return v;
   }
 };
@@ -72,6 +126,13 @@ struct DeviceDem::Impl {
   DeviceBuffer<std::uint32_t> wall_touch;
   bool walls_move = false;
 
+  std::vector<std::unique_ptr<detail::MeshBuffers>> meshes;
+  DeviceBuffer<dem::PairParams> pairs_dev;     // the mesh kernel reads the table from here
+  DeviceBuffer<MeshStepState> mesh_states;     // [slot * meshes + m], slot = step of the batch
+  std::vector<MeshStepState> mesh_states_host; // staging
+  MeshStateFn mesh_state_fn;
+  bool loads_valid = false;
+
   DeviceBuffer<DeviceFlags> flags_dev;
   DeviceFlags* flags_host = nullptr; // pinned
 
@@ -108,6 +169,40 @@ struct DeviceDem::Impl {
     wv.force_out = wall_force.data();
     return wv;
   }
+
+  MeshesView mview() {
+    MeshesView mv;
+    mv.n = static_cast<int>(meshes.size());
+    for (int m = 0; m < mv.n; ++m) mv.m[m] = meshes[m]->view();
+    return mv;
+  }
+
+  // Mesh states after k = first .. first + count - 1 steps of this run into slots 0 .. count-1.
+  void put_mesh_states(long first, int count) {
+    const std::size_t nm = meshes.size();
+    if (nm == 0) return;
+    if (!mesh_state_fn)
+      throw RunError("DeviceDem: meshes were added but no mesh state function was set");
+    mesh_states_host.resize(nm * count);
+    for (int b = 0; b < count; ++b) mesh_state_fn(first + b, mesh_states_host.data() + b * nm);
+    mesh_states.resize(std::max<std::size_t>(mesh_states.size(), nm * detail::kBatch));
+    PSTAC_CUDA_CHECK(cudaMemcpyAsync(mesh_states.data(), mesh_states_host.data(),
+                                     sizeof(MeshStepState) * nm * count, cudaMemcpyHostToDevice,
+                                     stream));
+  }
+
+  void move_meshes(int step, bool check) {
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+      if (meshes[m]->moves)
+        launch_move_mesh(meshes[m]->view(), mesh_states.data() + step * meshes.size() + m, sp,
+                         flags_dev.data(), step, check, stream);
+  }
+
+  // Candidates of every mesh for the particles in their new order (after the permutation).
+  void build_mesh_candidates(); // device_dem.cu
+
+  // Per-particle mesh arrays for n particles (springs start at zero).
+  void size_mesh_particles(); // device_dem.cu
 
   void setup_grid() {
     const double min_cell = 2.0 * rmax + settings.skin;
@@ -147,6 +242,10 @@ struct DeviceDem::Impl {
                        std::to_string(k % sp.n_materials) +
                        " touch on the GPU but no [contact] section is given for the pair");
     }
+    if (flags_host->mesh_overflow != 0)
+      throw RunError("a particle (gid low word " + std::to_string(flags_host->mesh_overflow - 1) +
+                     ") touches one mesh at more than " + std::to_string(kMeshSlots) +
+                     " points on the GPU (the device limit of contacts per particle and mesh)");
     if (flags_host->nonfinite != 0)
       throw RunError("a particle (gid low word " + std::to_string(flags_host->nonfinite_gid_lo) +
                      ") has a non-finite velocity on the GPU: the time step is too large for "
@@ -155,11 +254,17 @@ struct DeviceDem::Impl {
 
   void forces(int step, bool kick, bool wall_out) {
     if (wall_out && n_walls > 0) wall_force.resize(static_cast<std::size_t>(n_walls) * n);
-    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick, wall_out,
-                  stream);
+    const bool with_meshes = !meshes.empty();
+    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick && !with_meshes,
+                  wall_out, stream);
+    if (with_meshes) {
+      launch_mesh_forces(pview(n), mview(), mesh_states.data() + step * meshes.size(),
+                         pairs_dev.data(), sp, flags_dev.data(), step, kick, wall_out, stream);
+      if (wall_out) loads_valid = true;
+    }
   }
 
-  void run(long steps); // a batch loop with rebuilds (device_dem.cu)
+  void run(long steps); // batches of steps with rebuilds (device_dem.cu)
 };
 
 } // namespace pstac::cuda

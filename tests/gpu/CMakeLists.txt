@@ -24,7 +24,13 @@ foreach(n 1 2)
   set_tests_properties(gpu/decomposed_${n}_ranks PROPERTIES ENVIRONMENT "${PSTAC_TEST_ENV}")
 endforeach()
 
+# Moving meshes on the device (select_backend's stepper) against the CPU's MeshBody.
+add_executable(test_device_mesh test_device_mesh.cpp)
+target_link_libraries(test_device_mesh PRIVATE pstac_cuda pstac_scenarios pstac_mesh pstac_options)
+target_include_directories(test_device_mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME gpu/cpu_gpu_mesh_agreement COMMAND test_device_mesh)
+
 set_tests_properties(gpu/contact_force_agreement gpu/neighbor_list_brute_force
                      gpu/halo_pack_unpack gpu/cpu_gpu_agreement gpu/decomposed_1_ranks
-                     gpu/decomposed_2_ranks
+                     gpu/decomposed_2_ranks gpu/cpu_gpu_mesh_agreement
                      PROPERTIES LABELS "gpu;unit" SKIP_RETURN_CODE 77)
