@@ -229,7 +229,9 @@ void DeviceDem::Impl::run(long steps) {
                    "forces_kick_step(), driven by the host solver");
   // The pair table lives in constant memory, one per process: load this engine's table
   // (another DeviceDem may have loaded its own since), once this stream's kernels are done.
-  PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+  // A device-wide wait: uploads through DeviceBuffer (cudaMemcpy on the legacy stream, which
+  // our non-blocking stream does not wait for) may still be in flight from pageable memory.
+  PSTAC_CUDA_CHECK(cudaDeviceSynchronize());
   set_pair_table(pairs.data(), static_cast<int>(pairs.size()));
   if (!forces_valid) {
     reset_exceeded();

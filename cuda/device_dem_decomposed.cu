@@ -39,7 +39,9 @@ void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned
                                   const std::vector<dem::Wall>& walls) {
   Impl& m = *impl_;
   const cudaStream_t s = m.stream;
-  PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
+  PSTAC_CUDA_CHECK(cudaDeviceSynchronize()); // see Impl::run
+  // The pair table is one per process (constant memory): load this engine's.
+  set_pair_table(m.pairs.data(), static_cast<int>(m.pairs.size()));
   m.decomposed = true;
   m.n = static_cast<int>(owned);
   m.ghosts = static_cast<int>(p.size() - owned);
@@ -180,6 +182,8 @@ void DeviceDem::download_decomposed(dem::ParticleStore& p,
                                     std::vector<dem::ContactHistory>& wall_history) const {
   Impl& m = *impl_;
   const cudaStream_t s = m.stream;
+  // DeviceBuffer::download copies on the legacy stream, which does not wait for ours.
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
   const std::size_t n = m.n;
   to_host(p.x.data(), m.x, 0, n, s);
   to_host(p.v.data(), m.v, 0, n, s);
