@@ -43,29 +43,7 @@ namespace {
 
 constexpr double d = 2e-3;
 
-struct Deviation {
-  double x = 0.0, v = 0.0;
-  bool same_particles = true;
-};
-
-Deviation compare(const dem::ParticleStore& a, const dem::ParticleStore& b) {
-  Deviation dev;
-  std::map<std::int64_t, std::size_t> where;
-  for (std::size_t i = 0; i < b.size(); ++i) where[b.gid[i]] = i;
-  dev.same_particles = a.size() == b.size();
-  double vmax = 1e-300;
-  for (const Vec3& v : a.v) vmax = std::max(vmax, norm(v));
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    auto it = where.find(a.gid[i]);
-    if (it == where.end()) {
-      dev.same_particles = false;
-      continue;
-    }
-    dev.x = std::max(dev.x, norm(a.x[i] - b.x[it->second]) / d);
-    dev.v = std::max(dev.v, norm(a.v[i] - b.v[it->second]) / vmax);
-  }
-  return dev;
-}
+using gputest::Deviation;
 
 double rel(const Vec3& ref, const Vec3& x) {
   const double diff = norm(ref - x);
@@ -154,8 +132,8 @@ bool run_case(const Case& c) {
     for (int k = 0; k < seg_steps; ++k) cpu->step(), ref->step();
     gpu->step(seg_steps);
     const dem::ParticleStore mine = dem::owned_particles(*cpu);
-    const Deviation dg = compare(mine, gpu->particles());
-    const Deviation dr = compare(mine, dem::owned_particles(*ref));
+    const Deviation dg = gputest::compare(mine, gpu->particles(), d, cpu->domain());
+    const Deviation dr = gputest::compare(mine, dem::owned_particles(*ref), d, cpu->domain());
     const bool linear = dr.x < 1e-3;
     bool pass = dg.same_particles && (!linear || (dg.x <= dr.x && dg.v <= dr.v));
     std::printf("  %s, %d steps: max |dx|/d = %.3e (perturbed cpu %.3e), max |dv|/vmax = %.3e "
