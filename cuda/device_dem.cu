@@ -214,8 +214,15 @@ void DeviceDem::Impl::rebuild() {
     if (have_list)
       launch_history_remap(list_old.view(), gid_old.data(), list.view(), gid.data(), order.data(),
                            n, sp.rolling_history, stream);
-    else
-      list.touch.zero();
+    else {
+      // No earlier list: no entry holds a spring. Entries k >= 64 are read whatever the
+      // mask says, so the springs themselves start at zero too.
+      PSTAC_CUDA_CHECK(
+          cudaMemsetAsync(list.touch.data(), 0, sizeof(std::uint64_t) * list.stride, stream));
+      PSTAC_CUDA_CHECK(cudaMemsetAsync(list.hist_t.data(), 0, sizeof(Vec3) * entries, stream));
+      if (sp.rolling_history)
+        PSTAC_CUDA_CHECK(cudaMemsetAsync(list.hist_r.data(), 0, sizeof(Vec3) * entries, stream));
+    }
   }
   build_mesh_candidates();
   have_list = true;
@@ -256,7 +263,9 @@ void DeviceDem::Impl::run(long steps) {
     }
     reset_exceeded();
     put_mesh_states(done + 1, static_cast<int>(batch));
-    const bool check = !settings.interval_rebuild;
+    // Mesh candidates follow the particles' skin/2 also with interval rebuilds (as the
+    // CPU's MeshSearch does), so the displacement check stays on where meshes are.
+    const bool check = !settings.interval_rebuild || !meshes.empty();
     for (int b = 0; b < batch; ++b) {
       launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), b, check, stream);
       if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
@@ -586,6 +595,7 @@ int DeviceDem::ghost_count() const {
 std::vector<double> DeviceDem::pack_halo_host(const std::vector<std::int32_t>& idx) const {
   DeviceBuffer<std::int32_t> d_idx;
   d_idx.upload(idx);
+  PSTAC_CUDA_CHECK(cudaDeviceSynchronize()); // the upload ran on the legacy stream
   DeviceBuffer<double> d_buf(idx.size() * kHaloWords);
   pack_halo(d_idx.data(), static_cast<int>(idx.size()), d_buf.data());
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(impl_->stream));

@@ -80,17 +80,23 @@ void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned
     if (m.sp.rolling_history) hr.assign(entries, Vec3{});
     touch.assign(stride, 0);
   }
+  // The host keeps both entries of a pair holding the spring seen from the lower-gid
+  // particle (Solver::pair_forces); the device keeps each side's own, which is its negative
+  // for an entry whose partner has the lower gid (k < split).
+  m.host_split.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     const int first = list.offsets[i];
     count[i] = list.offsets[i + 1] - first;
+    m.host_split[i] = list.split[i] - first;
     for (int k = 0; k < count[i]; ++k) {
       const std::size_t e = static_cast<std::size_t>(k) * stride + i;
       idx[e] = list.neighbors[first + k];
       if (!m.sp.history) continue;
       const dem::ContactHistory& h = pair_history[first + k];
       if (dem::at_rest(h)) continue;
-      ht[e] = h.tangential;
-      if (m.sp.rolling_history) hr[e] = h.rolling;
+      const double sign = k < m.host_split[i] ? -1.0 : 1.0;
+      ht[e] = h.tangential * sign;
+      if (m.sp.rolling_history) hr[e] = h.rolling * sign;
       if (k < 64) touch[i] |= std::uint64_t{1} << k;
     }
   }
@@ -213,9 +219,10 @@ void DeviceDem::download_decomposed(dem::ParticleStore& p,
     for (int k = 0; k < count[i]; ++k, ++e_host) {
       const std::size_t e = static_cast<std::size_t>(k) * m.list.stride + i;
       const bool held = k >= 64 || ((touch[i] >> k) & 1u);
-      pair_history[e_host] = held
-                                 ? dem::ContactHistory{ht[e], m.sp.rolling_history ? hr[e] : Vec3{}}
-                                 : dem::ContactHistory{};
+      const double sign = k < m.host_split[i] ? -1.0 : 1.0; // back to the lower-gid side
+      pair_history[e_host] =
+          held ? dem::ContactHistory{ht[e] * sign, m.sp.rolling_history ? hr[e] * sign : Vec3{}}
+               : dem::ContactHistory{};
     }
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t w = 0; w < nw; ++w) {

@@ -140,6 +140,9 @@ struct DeviceDem::Impl {
   DeviceStats stats;
   bool forces_valid = false;
   bool decomposed = false; // rows come from the host solver (upload_decomposed)
+  // Per owned row of a decomposed upload: entries k < split have a lower-gid partner, whose
+  // spring the host stores seen from that partner (the opposite sign of the device's).
+  std::vector<std::int32_t> host_split;
   long since_build = 0;
 
   ParticleView pview(int owned) {

@@ -168,6 +168,9 @@ void set_pair_table(const dem::PairParams* pairs, int count) {
                              " material pairs (8 materials); this run has " +
                              std::to_string(count));
   PSTAC_CUDA_CHECK(cudaMemcpyToSymbol(c_pairs_raw, pairs, sizeof(dem::PairParams) * count));
+  // From pageable memory the copy may still be in flight, and the engines' non-blocking
+  // streams do not wait for it.
+  PSTAC_CUDA_CHECK(cudaDeviceSynchronize());
 }
 
 void launch_forces(const ParticleView& p, const NeighborView& nl, const WallView& wv,

@@ -1,13 +1,15 @@
 // The decomposed GPU path (cuda::DecomposedDeviceRun) against the CPU solver on the same
 // ranks: the cases of test_device_agreement, run under mpirun on 1 and 2 ranks (ranks share
-// the visible GPUs, local rank modulo their count). Every 500 steps up to 3000 the gathered
-// positions and velocities, the floor force and the total tangential spring length are
-// compared by gid. The tolerance is the one of test_device_agreement, measured in the run: a
-// second CPU run from positions perturbed by 1e-11 d; while it is within 1e-3 d of the first,
-// the GPU must be at least as close to the CPU as it is. Also checked: on 2 ranks the run has
-// ghosts from the other rank and migrates particles, and the solver rebuilt on the host.
+// the visible GPUs, local rank modulo their count). Every 500 steps up to 3000: gathered
+// positions and velocities by gid, the floor force, and every pair's tangential spring by
+// (gid, gid) with its sign (the host and the device store opposite sides of a pair). The
+// tolerance is the one of test_device_agreement, measured in the run: a second CPU run from
+// positions perturbed by 1e-11 d; while it is within 1e-3 d of the first, the GPU must be at
+// least as close to the CPU as it is. Also checked: on 2 ranks the run has ghosts from the
+// other rank and migrates particles, and the solver rebuilt on the host during the run.
 // Exits 77 when no GPU is visible.
 #include "decomposed_run.hpp"
+#include "dem/contact_rows.hpp"
 #include "dem/gather.hpp"
 #include "dem/solver.hpp"
 #include "device_info.hpp"
@@ -15,6 +17,7 @@
 #include "parallel/node_rank.hpp"
 
 #include <cstdio>
+#include <map>
 #include <mpi.h>
 #include <random>
 
@@ -22,13 +25,51 @@ using namespace pstac;
 
 namespace {
 
-// Sum over this rank's owned rows of |ξ| (both entries of a pair count), reduced over ranks.
-double spring_length(const dem::Solver& s) {
-  double local = 0.0;
-  for (const dem::ContactHistory& h : s.pair_history()) local += norm(h.tangential);
-  double sum = 0.0;
-  MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, s.comm());
-  return sum;
+using SpringMap = std::map<std::pair<std::int64_t, std::int64_t>, Vec3>;
+
+// Every pair's tangential spring seen from its lower-gid particle (as the solver stores it),
+// keyed by (lower gid, higher gid), gathered on rank 0 (empty elsewhere). Each pair is taken
+// from the row of its lower-gid particle, which exactly one rank owns.
+SpringMap springs(const dem::Solver& s) {
+  const dem::NeighborList& nl = s.neighbor_list();
+  const auto& h = s.pair_history();
+  const auto& P = s.particles;
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < s.owned_count(); ++i)
+    for (std::int32_t k = nl.split[i]; k < nl.offsets[i + 1]; ++k) {
+      if (dem::at_rest(h[k])) continue;
+      const Vec3& t = h[k].tangential;
+      mine.insert(mine.end(), {static_cast<double>(P.gid[i]),
+                               static_cast<double>(P.gid[nl.neighbors[k]]), t.x, t.y, t.z});
+    }
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(s.comm(), &rank);
+  MPI_Comm_size(s.comm(), &nranks);
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(nranks), offsets(nranks, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, s.comm());
+  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(rank == 0 ? offsets[nranks - 1] + counts[nranks - 1] : 0);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, s.comm());
+  SpringMap out;
+  for (std::size_t q = 0; q + 4 < all.size(); q += 5)
+    out[{static_cast<std::int64_t>(all[q]), static_cast<std::int64_t>(all[q + 1])}] = {
+        all[q + 2], all[q + 3], all[q + 4]};
+  return out;
+}
+
+// max |ξ_a - ξ_b| over the pairs of either set (a missing one counts as zero) / max |ξ_a|.
+double spring_difference(const SpringMap& a, const SpringMap& b) {
+  double diff = 0.0, scale = 1e-300;
+  for (const auto& [key, xa] : a) {
+    scale = std::max(scale, norm(xa));
+    const auto it = b.find(key);
+    diff = std::max(diff, norm(xa - (it == b.end() ? Vec3{} : it->second)));
+  }
+  for (const auto& [key, xb] : b)
+    if (a.find(key) == a.end()) diff = std::max(diff, norm(xb));
+  return a.empty() && b.empty() ? 0.0 : diff / scale;
 }
 
 void reduce_wall_forces(std::vector<Vec3>& f, MPI_Comm comm) {
@@ -60,7 +101,7 @@ bool run_case(const gputest::Case& c, double d, int rank, int nranks) {
     std::vector<Vec3> fg = gpu.local_wall_forces();
     reduce_wall_forces(fg, MPI_COMM_WORLD);
     const Vec3 fc = cpu->wall_forces()[0], fr_ = ref->wall_forces()[0];
-    const double sc = spring_length(*cpu), sr = spring_length(*ref), sg = spring_length(*host);
+    const SpringMap sc = springs(*cpu), sr = springs(*ref), sg = springs(*host);
     const dem::GatheredParticles a = dem::gather_owned(*cpu), b = dem::gather_owned(*ref),
                                  g = dem::gather_owned(*host);
     long ghosts = static_cast<long>(host->ghost_count()), migrated = host->migrated();
@@ -72,8 +113,7 @@ bool run_case(const gputest::Case& c, double d, int rank, int nranks) {
       const gputest::Deviation dr = gputest::compare(a, b, d, c.domain);
       const double scale = std::max(norm(fc), 1e-300);
       const double ffg = norm(fc - fg[0]) / scale, ffr = norm(fc - fr_) / scale;
-      const double ss = std::max(sc, 1e-300);
-      const double spg = std::abs(sg - sc) / ss, spr = std::abs(sr - sc) / ss;
+      const double spg = spring_difference(sc, sg), spr = spring_difference(sc, sr);
       const bool linear = dr.x < 1e-3;
       const char* verdict = "INFO";
       if (!dg.same_particles) {
@@ -87,7 +127,7 @@ bool run_case(const gputest::Case& c, double d, int rank, int nranks) {
       }
       std::printf("%s  decomposed gpu vs cpu, %d ranks, %s, %d steps: max |dx|/d = %.3e "
                   "(perturbed cpu %.3e), max |dv|/vmax = %.3e (%.3e), floor force %.3e (%.3e), "
-                  "spring length %.3e (%.3e)%s; particles %zu/%zu, host rebuilds %ld, ghosts "
+                  "springs %.3e (%.3e)%s; particles %zu/%zu, host rebuilds %ld, ghosts "
                   "%ld, migrated %ld\n",
                   verdict, nranks, c.name, s * seg_steps, dg.x, dr.x, dg.v, dr.v, ffg, ffr, spg,
                   spr, linear ? "" : " [not compared: round-off has grown to the motion's size]",
