@@ -497,6 +497,46 @@ void DeviceDem::download(dem::ParticleStore& p) const {
   copy_slots(m, 0, m.n, p);
 }
 
+void DeviceDem::download_histories(dem::ContactRows& rows,
+                                   std::vector<dem::ContactHistory>& walls) const {
+  Impl& m = *impl_;
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+  rows.clear();
+  walls.clear();
+  if (!m.sp.history || !m.have_list) {
+    for (int i = 0; i < m.n; ++i) rows.end_row();
+    walls.assign(static_cast<std::size_t>(m.n) * m.n_walls, dem::ContactHistory{});
+    return;
+  }
+  const std::vector<std::int64_t> gid = m.gid.to_host();
+  const std::vector<std::int32_t> count = m.list.count.to_host(), idx = m.list.idx.to_host();
+  const std::vector<std::uint64_t> touch = m.list.touch.to_host();
+  const std::vector<Vec3> ht = m.list.hist_t.to_host();
+  const std::vector<Vec3> hr = m.sp.rolling_history ? m.list.hist_r.to_host() : std::vector<Vec3>{};
+  for (int i = 0; i < m.n; ++i) {
+    for (int k = 0; k < count[i]; ++k) {
+      if (k < 64 && !((touch[i] >> k) & 1u)) continue;
+      const std::size_t e = static_cast<std::size_t>(k) * m.list.stride + i;
+      const std::int64_t partner = gid[idx[e]];
+      // The device holds each side's own spring; the solver both entries' lower-gid one.
+      const double sign = partner < gid[i] ? -1.0 : 1.0;
+      const dem::ContactHistory h{ht[e] * sign, m.sp.rolling_history ? hr[e] * sign : Vec3{}};
+      if (!dem::at_rest(h)) rows.add(partner, h); // rows ascend by gid, as the list does
+    }
+    rows.end_row();
+  }
+  const std::size_t nw = m.n_walls;
+  walls.assign(static_cast<std::size_t>(m.n) * nw, dem::ContactHistory{});
+  if (nw == 0) return;
+  const std::vector<Vec3> wt = m.wall_hist_t.to_host();
+  const std::vector<Vec3> wr = m.sp.rolling_history ? m.wall_hist_r.to_host() : std::vector<Vec3>{};
+  const std::vector<std::uint32_t> wtouch = m.wall_touch.to_host();
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m.n); ++i)
+    for (std::size_t w = 0; w < nw; ++w)
+      if ((wtouch[i] >> w) & 1u)
+        walls[i * nw + w] = {wt[i * nw + w], m.sp.rolling_history ? wr[i * nw + w] : Vec3{}};
+}
+
 std::vector<Vec3> DeviceDem::wall_forces() const {
   Impl& m = *impl_;
   std::vector<Vec3> out(m.n_walls);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dem/contact/contact_types.hpp"
+#include "dem/contact_rows.hpp"
 #include "dem/domain.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
@@ -70,6 +71,10 @@ public:
   void run(long steps);
   // The state in device order (cell-sorted; particles are identified by gid).
   void download(dem::ParticleStore& p) const;
+  // The contact histories in the order of download(): per particle its pair springs keyed
+  // by partner gid, seen from the lower-gid particle as dem::Solver stores them, and its
+  // wall springs (particle-major; empty without history laws). Mesh springs stay here.
+  void download_histories(dem::ContactRows& rows, std::vector<dem::ContactHistory>& walls) const;
   // Force exerted BY the particles ON each wall during the last step.
   std::vector<Vec3> wall_forces() const;
   std::vector<dem::Wall> walls() const;

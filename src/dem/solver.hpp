@@ -70,6 +70,9 @@ public:
   // the particles of this rank, with `lost` the count lost there. Histories start at zero.
   // Collective (a rebuild follows).
   void adopt_particles(ParticleStore p, long lost);
+  // The same with the particles' contact histories (row i and walls i*nw.. belong to p's i).
+  void adopt_particles(ParticleStore p, std::vector<ContactHistory> wall_history, ContactRows rows,
+                       long lost);
 
   ParticleStore particles; // owned particles first, then ghosts
   double time = 0.0;

@@ -361,4 +361,9 @@ void Solver::adopt_particles(ParticleStore p, long lost) {
   restore(std::move(p), {}, {}, time, steps, next_gid_, lost);
 }
 
+void Solver::adopt_particles(ParticleStore p, std::vector<ContactHistory> wall_history,
+                             ContactRows rows, long lost) {
+  restore(std::move(p), std::move(wall_history), std::move(rows), time, steps, next_gid_, lost);
+}
+
 } // namespace pstac::dem

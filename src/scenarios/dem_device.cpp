@@ -88,6 +88,12 @@ public:
   long lost() const override { return dev_.stats().lost; }
   long neighbor_builds() const override { return dev_.stats().builds; }
   std::string device() const override { return cuda::device_description(device_); }
+  void hand_back(dem::Solver& solver) override {
+    dem::ContactRows rows;
+    std::vector<dem::ContactHistory> walls;
+    dev_.download_histories(rows, walls); // in the order of particles()
+    solver.adopt_particles(particles(), std::move(walls), std::move(rows), lost());
+  }
 
 private:
   // Every mesh after k steps of the current stretch (MeshBody::advance(): the CPU's pose,

@@ -186,8 +186,8 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   if (root) series->close();
   // Scenario post-processing (the pile's angle) reads the solver's particles.
   if (device) device->hand_back(solver);
-  // The device keeps its contact history to itself: a checkpoint after a GPU run restarts
-  // with springs at zero (the CPU path carries them; see docs/parallel.md).
+  // The device hands back pair and wall springs (mesh springs of a single-rank GPU run stay
+  // on the device: a checkpoint after it restarts those at zero).
   io::write_checkpoint(solver, checkpoint);
   for (const auto& ins : solver.inserters()) {
     summary.set("insert." + ins.spec().name + ".inserted", ins.inserted());

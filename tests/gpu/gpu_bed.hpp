@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dem/contact/linear_normal.hpp"
+#include "dem/contact_rows.hpp"
 #include "dem/domain.hpp"
 #include "dem/materials.hpp"
 #include "dem/particles.hpp"
@@ -12,7 +13,9 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <mpi.h>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace pstac::gputest {
@@ -137,6 +140,64 @@ Deviation compare(const A& a, const B& b, double d, const dem::Domain& dom) {
     dev.v = std::max(dev.v, norm(a.v[i] - b.v[it->second]) / vmax);
   }
   return dev;
+}
+
+using SpringMap = std::map<std::pair<std::int64_t, std::int64_t>, Vec3>;
+
+// Every pair's tangential spring seen from its lower-gid particle (as the solver stores it),
+// keyed by (lower gid, higher gid), gathered on rank 0 (empty elsewhere). Each pair is taken
+// from the row of its lower-gid particle, which exactly one rank owns.
+inline SpringMap springs(const dem::Solver& s) {
+  const dem::NeighborList& nl = s.neighbor_list();
+  const auto& h = s.pair_history();
+  const auto& P = s.particles;
+  std::vector<double> mine;
+  const bool history = h.size() == nl.entry_count(); // no springs kept without history laws
+  for (std::size_t i = 0; history && i < s.owned_count(); ++i)
+    for (std::int32_t k = nl.split[i]; k < nl.offsets[i + 1]; ++k) {
+      if (dem::at_rest(h[k])) continue;
+      const Vec3& t = h[k].tangential;
+      mine.insert(mine.end(), {static_cast<double>(P.gid[i]),
+                               static_cast<double>(P.gid[nl.neighbors[k]]), t.x, t.y, t.z});
+    }
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(s.comm(), &rank);
+  MPI_Comm_size(s.comm(), &nranks);
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(nranks), offsets(nranks, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, s.comm());
+  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(rank == 0 ? offsets[nranks - 1] + counts[nranks - 1] : 0);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, s.comm());
+  SpringMap out;
+  for (std::size_t q = 0; q + 4 < all.size(); q += 5)
+    out[{static_cast<std::int64_t>(all[q]), static_cast<std::int64_t>(all[q + 1])}] = {
+        all[q + 2], all[q + 3], all[q + 4]};
+  return out;
+}
+
+// max |ξ_a - ξ_b| over the pairs of either set (a missing one counts as zero) / max |ξ_a|.
+inline double spring_difference(const SpringMap& a, const SpringMap& b) {
+  double diff = 0.0, scale = 1e-300;
+  for (const auto& [key, xa] : a) {
+    scale = std::max(scale, norm(xa));
+    const auto it = b.find(key);
+    diff = std::max(diff, norm(xa - (it == b.end() ? Vec3{} : it->second)));
+  }
+  for (const auto& [key, xb] : b)
+    if (a.find(key) == a.end()) diff = std::max(diff, norm(xb));
+  return a.empty() && b.empty() ? 0.0 : diff / scale;
+}
+
+// The same map from a device's downloaded rows (DeviceDem::download_histories), row i
+// belonging to gid[i].
+inline SpringMap springs(const std::vector<std::int64_t>& gid, const dem::ContactRows& rows) {
+  SpringMap out;
+  for (std::size_t i = 0; i < rows.rows(); ++i)
+    for (std::int32_t k = rows.begin(i); k < rows.end(i); ++k)
+      if (rows.partner(k) > gid[i]) out[{gid[i], rows.partner(k)}] = rows.history(k).tangential;
+  return out;
 }
 
 } // namespace pstac::gputest

@@ -1,8 +1,9 @@
 // CPU vs GPU on one deterministic case per contact model: ~3000 polydisperse spheres fall
 // onto a floor and settle (slider + rotation off in a box periodic in x and y; history +
-// rotation on in a rotating cylindrical vessel). Positions, velocities and the force on the
-// floor are compared by gid with dem::Solver's every 500 steps up to 3000. Exits 77 when no
-// GPU is visible.
+// rotation on in a rotating cylindrical vessel). Positions, velocities, the force on the
+// floor and every pair's tangential spring (by gid pair, with its sign, as
+// DeviceDem::download_histories hands them to the solver) are compared with dem::Solver's
+// every 500 steps up to 3000. Exits 77 when no GPU is visible.
 //
 // The tolerance. Both paths evaluate the same inline functions, but nvcc contracts a*b+c
 // into fused multiply-adds and today's CPU half list sums forces in another order than the
@@ -70,6 +71,13 @@ bool run_case(const Case& c, double d) {
     const double scale = std::max(norm(fc), 1e-300);
     const double fg = norm(fc - gpu.wall_forces()[0]) / scale;
     const double fr = norm(fc - ref.wall_forces()[0]) / scale;
+    // Pair springs by (gid, gid) with their sign, handed back as the solver stores them.
+    dem::ContactRows rows;
+    std::vector<dem::ContactHistory> wall_springs;
+    gpu.download_histories(rows, wall_springs);
+    const gputest::SpringMap sc = gputest::springs(cpu), sr = gputest::springs(ref);
+    const double sg_diff = gputest::spring_difference(sc, gputest::springs(g.gid, rows));
+    const double sr_diff = gputest::spring_difference(sc, sr);
     const bool linear = dr.x < 1e-3;
     const char* verdict = "INFO";
     if (!dg.same_particles) {
@@ -77,14 +85,16 @@ bool run_case(const Case& c, double d) {
       ok = false;
     } else if (linear) {
       ++compared;
-      const bool pass = dg.x <= dr.x && dg.v <= dr.v && fg <= std::max(fr, 1e-12);
+      const bool pass = dg.x <= dr.x && dg.v <= dr.v && fg <= std::max(fr, 1e-12) &&
+                        sg_diff <= std::max(sr_diff, 1e-12);
       verdict = pass ? "PASS" : "FAIL";
       ok = ok && pass;
     }
     std::printf("%s  cpu-vs-gpu %s, %d steps: max |dx|/d = %.3e (perturbed cpu %.3e), "
-                "max |dv|/vmax = %.3e (%.3e), floor force rel. diff = %.3e (%.3e)%s; "
+                "max |dv|/vmax = %.3e (%.3e), floor force rel. diff = %.3e (%.3e), springs %.3e "
+                "(%.3e)%s; "
                 "particles %zu/%zu, builds gpu %ld cpu %ld\n",
-                verdict, c.name, s * seg_steps, dg.x, dr.x, dg.v, dr.v, fg, fr,
+                verdict, c.name, s * seg_steps, dg.x, dr.x, dg.v, dr.v, fg, fr, sg_diff, sr_diff,
                 linear ? "" : " [not compared: round-off has grown to the motion's size]", g.size(),
                 mine.size(), gpu.stats().builds, cpu.neighbor_builds());
   }

@@ -9,7 +9,6 @@
 // other rank and migrates particles, and the solver rebuilt on the host during the run.
 // Exits 77 when no GPU is visible.
 #include "decomposed_run.hpp"
-#include "dem/contact_rows.hpp"
 #include "dem/gather.hpp"
 #include "dem/solver.hpp"
 #include "device_info.hpp"
@@ -17,7 +16,6 @@
 #include "parallel/node_rank.hpp"
 
 #include <cstdio>
-#include <map>
 #include <mpi.h>
 #include <random>
 
@@ -25,52 +23,9 @@ using namespace pstac;
 
 namespace {
 
-using SpringMap = std::map<std::pair<std::int64_t, std::int64_t>, Vec3>;
-
-// Every pair's tangential spring seen from its lower-gid particle (as the solver stores it),
-// keyed by (lower gid, higher gid), gathered on rank 0 (empty elsewhere). Each pair is taken
-// from the row of its lower-gid particle, which exactly one rank owns.
-SpringMap springs(const dem::Solver& s) {
-  const dem::NeighborList& nl = s.neighbor_list();
-  const auto& h = s.pair_history();
-  const auto& P = s.particles;
-  std::vector<double> mine;
-  for (std::size_t i = 0; i < s.owned_count(); ++i)
-    for (std::int32_t k = nl.split[i]; k < nl.offsets[i + 1]; ++k) {
-      if (dem::at_rest(h[k])) continue;
-      const Vec3& t = h[k].tangential;
-      mine.insert(mine.end(), {static_cast<double>(P.gid[i]),
-                               static_cast<double>(P.gid[nl.neighbors[k]]), t.x, t.y, t.z});
-    }
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(s.comm(), &rank);
-  MPI_Comm_size(s.comm(), &nranks);
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(nranks), offsets(nranks, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, s.comm());
-  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(rank == 0 ? offsets[nranks - 1] + counts[nranks - 1] : 0);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, s.comm());
-  SpringMap out;
-  for (std::size_t q = 0; q + 4 < all.size(); q += 5)
-    out[{static_cast<std::int64_t>(all[q]), static_cast<std::int64_t>(all[q + 1])}] = {
-        all[q + 2], all[q + 3], all[q + 4]};
-  return out;
-}
-
-// max |ξ_a - ξ_b| over the pairs of either set (a missing one counts as zero) / max |ξ_a|.
-double spring_difference(const SpringMap& a, const SpringMap& b) {
-  double diff = 0.0, scale = 1e-300;
-  for (const auto& [key, xa] : a) {
-    scale = std::max(scale, norm(xa));
-    const auto it = b.find(key);
-    diff = std::max(diff, norm(xa - (it == b.end() ? Vec3{} : it->second)));
-  }
-  for (const auto& [key, xb] : b)
-    if (a.find(key) == a.end()) diff = std::max(diff, norm(xb));
-  return a.empty() && b.empty() ? 0.0 : diff / scale;
-}
+using gputest::spring_difference;
+using gputest::SpringMap;
+using gputest::springs;
 
 void reduce_wall_forces(std::vector<Vec3>& f, MPI_Comm comm) {
   MPI_Allreduce(MPI_IN_PLACE, f.data(), static_cast<int>(3 * f.size()), MPI_DOUBLE, MPI_SUM, comm);
