@@ -5,6 +5,7 @@
 #include "cuda_check.hpp"
 #include "dem/contact/contact_law.hpp"
 #include "dem/integrator.hpp"
+#include "finish_particle.cuh"
 #include "kernels.hpp"
 #include "mesh/mesh_filter.hpp"
 
@@ -66,10 +67,6 @@ __global__ void candidates_kernel(ParticleView p, int nt, const Vec3* lo, const 
     }
   }
   if (!out) count[i] = c;
-}
-
-__device__ bool finite3(const Vec3& v) {
-  return isfinite(v.x + v.y + v.z);
 }
 
 template <bool AnyHistory>
@@ -155,20 +152,7 @@ __global__ void mesh_forces_kernel(ParticleView p, MeshesView mv, const MeshStep
       md.count_out[i] = found;
     }
   }
-  p.f[i] = f;
-  if (sp.rotation) p.t[i] = t;
-  if (kick && !fixed_i) {
-    Vec3 v = vi;
-    Vec3 w = wi;
-    dem::half_kick(v, w, f, t, mi, sp.rotation ? p.inertia[i] : 1.0, sp.gravity, sp.dt,
-                   sp.rotation);
-    p.v[i] = v;
-    if (sp.rotation) p.w[i] = w;
-    if (!finite3(v)) {
-      atomicCAS(&flags->nonfinite, 0, step + 1);
-      flags->nonfinite_gid_lo = static_cast<int>(p.gid[i]);
-    }
-  }
+  finish_particle(p, sp, flags, step, i, f, t, vi, wi, mi, fixed_i, kick);
 }
 
 } // namespace

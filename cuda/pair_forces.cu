@@ -3,6 +3,7 @@
 #include "cuda_check.hpp"
 #include "dem/contact/contact_law.hpp"
 #include "dem/integrator.hpp"
+#include "finish_particle.cuh"
 #include "kernels.hpp"
 
 #include <cstring>
@@ -144,20 +145,7 @@ __global__ void forces_kernel(ParticleView p, NeighborView nl, WallView wv, Step
     if (History) wv.touch[i] = wt_new;
   }
 
-  p.f[i] = f;
-  if (sp.rotation) p.t[i] = t;
-  if (kick && !fixed_i) {
-    Vec3 v = vi;
-    Vec3 w = wi;
-    dem::half_kick(v, w, f, t, mi, sp.rotation ? p.inertia[i] : 1.0, sp.gravity, sp.dt,
-                   sp.rotation);
-    p.v[i] = v;
-    if (sp.rotation) p.w[i] = w;
-    if (!isfinite(v.x + v.y + v.z)) {
-      atomicCAS(&flags->nonfinite, 0, step + 1);
-      flags->nonfinite_gid_lo = static_cast<int>(p.gid[i]);
-    }
-  }
+  finish_particle(p, sp, flags, step, i, f, t, vi, wi, mi, fixed_i, kick);
 }
 
 } // namespace

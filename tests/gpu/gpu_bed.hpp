@@ -8,10 +8,12 @@
 #include "dem/particles.hpp"
 #include "dem/solver.hpp"
 #include "dem/walls.hpp"
+#include "device_info.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <mpi.h>
 #include <random>
@@ -63,6 +65,16 @@ inline dem::Wall plane(const Vec3& point, const Vec3& normal) {
   w.point = point;
   w.axis = normal;
   return w;
+}
+
+// Prints the device; without one prints SKIP and returns false (the test then exits 77).
+inline bool device_or_skip() {
+  if (cuda::device_count() == 0) {
+    std::printf("SKIP  no CUDA device visible\n");
+    return false;
+  }
+  std::printf("device: %s\n", cuda::device_description(0).c_str());
+  return true;
 }
 
 // A deterministic case for CPU-GPU comparisons.

@@ -110,12 +110,10 @@ bool run_case(const Case& c, double d) {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
-  if (cuda::device_count() == 0) {
-    std::printf("SKIP  no CUDA device visible\n");
+  if (!gputest::device_or_skip()) {
     MPI_Finalize();
     return 77;
   }
-  std::printf("device: %s\n", cuda::device_description(0).c_str());
   const double d = 2e-3;
   bool ok = true;
   ok = run_case(gputest::slider_periodic_case(d), d) && ok;

@@ -257,12 +257,10 @@ Case blade_case() {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
-  if (cuda::device_count() == 0) {
-    std::printf("SKIP  no CUDA device visible\n");
+  if (!gputest::device_or_skip()) {
     MPI_Finalize();
     return 77;
   }
-  std::printf("device: %s\n", cuda::device_description(0).c_str());
   bool ok = true;
   {
     const Case c = paddle_case();
