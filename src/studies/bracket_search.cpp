@@ -61,6 +61,11 @@ SearchResult bracket_search(const SearchSettings& s,
                             s.target, a.mean, a.x, b.mean, b.x);
     return r;
   }
+  // Illinois variant of regula falsi: the misfits fa, fb used by the secant are those of the
+  // bracket ends, except that an end kept twice in a row has its misfit halved, so that a
+  // curved (e.g. saturating) response does not pull every new point towards the same end.
+  double fa = ga, fb = gb;
+  int kept = 0; // +1: a was kept last time, -1: b was
   while (static_cast<int>(r.history.size()) < s.max_evaluations) {
     const double w = b.x - a.x;
     if (s.x_resolution > 0.0 && std::abs(w) < s.x_resolution) {
@@ -69,7 +74,6 @@ SearchResult bracket_search(const SearchSettings& s,
                               a.x, b.x, s.x_resolution);
       return r;
     }
-    const double fa = a.mean - s.target, fb = b.mean - s.target;
     double x = a.x - fa * w / (fb - fa);
     x = std::clamp(x, a.x + 0.1 * w, b.x - 0.1 * w);
     const Evaluation e = run(x);
@@ -78,10 +82,18 @@ SearchResult bracket_search(const SearchSettings& s,
       r.message = fmt::format("within tolerance after {} evaluations", r.history.size());
       return r;
     }
-    if ((e.mean - s.target) * fa > 0.0)
+    const double fe = e.mean - s.target;
+    if (fe * (a.mean - s.target) > 0.0) {
       a = e;
-    else
+      fa = fe;
+      if (kept == -1) fb *= 0.5;
+      kept = -1;
+    } else {
       b = e;
+      fb = fe;
+      if (kept == 1) fa *= 0.5;
+      kept = 1;
+    }
   }
   r.message = fmt::format("no evaluation within tolerance after {} evaluations", r.history.size());
   return r;

@@ -36,8 +36,10 @@ struct SearchResult {
 // first; if the target is not between their means the search stops (not converged) and says
 // so, since a root outside the bracket cannot be trusted from noisy ends. Inside, each new point
 // is the secant (regula falsi) estimate from the two bracket ends, kept at least a tenth of the
-// bracket away from either end so that one noisy end cannot stall the bracket (Illinois-style
-// safeguard); the bracket end on the same side of the target as the new mean is replaced.
+// bracket away from either end so that one noisy end cannot stall the bracket; the bracket end
+// on the same side of the target as the new mean is replaced, and an end kept twice in a row
+// has its misfit halved in the secant (the Illinois rule), so a curved response converges
+// from both sides instead of creeping in from one.
 SearchResult bracket_search(const SearchSettings& s,
                             const std::function<Evaluation(double x)>& evaluate);
 

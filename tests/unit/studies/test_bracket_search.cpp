@@ -41,6 +41,22 @@ TEST_CASE("bracket search finds a noisy monotone root within tolerance", "[studi
   CHECK(r.history[1].x == s.hi);
 }
 
+TEST_CASE("bracket search converges from both sides on a saturating response", "[studies]") {
+  // A steep rise that saturates (like the VE1 angle): plain regula falsi creeps in from the
+  // saturated end one small step at a time; the Illinois rule halves the kept end's misfit.
+  auto eval = [](double mu) { return summarize(mu, {30.0 * (1.0 - std::exp(-mu / 0.15))}); };
+  SearchSettings s;
+  s.lo = 0.05;
+  s.hi = 1.5;
+  s.target = 21.5;
+  s.tolerance = 0.2;
+  s.max_evaluations = 20;
+  const SearchResult r = bracket_search(s, eval);
+  REQUIRE(r.converged);
+  CHECK(r.x == Approx(-0.15 * std::log(1.0 - 21.5 / 30.0)).margin(0.01));
+  CHECK(r.history.size() <= 8);
+}
+
 TEST_CASE("bracket search works for a falling response too", "[studies]") {
   auto eval = [](double x) { return summarize(x, {10.0 - 4.0 * x}); };
   SearchSettings s;
