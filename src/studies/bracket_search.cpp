@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <tuple>
 
 namespace pstac::studies {
 
@@ -96,6 +97,43 @@ SearchResult bracket_search(const SearchSettings& s,
     }
   }
   r.message = fmt::format("no evaluation within tolerance after {} evaluations", r.history.size());
+  return r;
+}
+
+CoupledResult
+coupled_band_search(double t1, double t2, double tol, double res, int steps, double xa,
+                    Evaluation a1, Evaluation a2, double xb, double b1,
+                    const std::function<std::pair<Evaluation, Evaluation>(double)>& evaluate) {
+  CoupledResult r;
+  for (int k = 0; k < steps; ++k) {
+    const double w = xb - xa;
+    if (!(w > res)) {
+      r.message = fmt::format("band [{:.4g}, {:.4g}] narrower than the resolution", xa, xb);
+      return r;
+    }
+    CoupledStep st;
+    st.aim = 0.5 * (t1 + t2 + (a1.mean - a2.mean));
+    st.x = b1 > a1.mean ? xa + (st.aim - a1.mean) / (b1 - a1.mean) * w : xa + 0.5 * w;
+    st.x = std::clamp(st.x, xa + 0.1 * w, xb - 0.1 * w);
+    std::tie(st.r1, st.r2) = evaluate(st.x);
+    st.r1.x = st.r2.x = st.x;
+    r.steps.push_back(st);
+    const bool ok1 = std::abs(st.r1.mean - t1) <= tol, ok2 = std::abs(st.r2.mean - t2) <= tol;
+    if (ok1 && ok2) {
+      r.converged = true;
+      r.message = fmt::format("both within tolerance at {:.4g} after {} step(s)", st.x, k + 1);
+      return r;
+    }
+    if (st.r1.mean > t1 + tol || st.r2.mean > t2 + tol) {
+      xb = st.x;
+      b1 = st.r1.mean;
+    } else {
+      xa = st.x;
+      a1 = st.r1;
+      a2 = st.r2;
+    }
+  }
+  r.message = fmt::format("no point met both targets in {} step(s)", steps);
   return r;
 }
 

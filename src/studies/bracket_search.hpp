@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pstac::studies {
@@ -42,6 +43,30 @@ struct SearchResult {
 // from both sides instead of creeping in from one.
 SearchResult bracket_search(const SearchSettings& s,
                             const std::function<Evaluation(double x)>& evaluate);
+
+// Two targets on two responses that both rise with x (the VE1 angle and the VE2 ceiling, i.e.
+// VE2 at the top of its mu_pv bracket, against mu_pp), when the first target fixes x only to
+// within its tolerance band [xa, xb] and the second response at xa misses its target from
+// below: each step aims response 1 at the point where both misfits are equal,
+//   r1 = (t1 + t2 + (r1 - r2 at xa)) / 2,
+// by interpolating r1 linearly between xa (r1 = a1) and xb (r1 = b1), evaluates both responses
+// there and ends when both are within the tolerance; otherwise the new point replaces xa (both
+// low) or xb (either above). Stops after `steps` steps or when the band is narrower than
+// x_resolution.
+struct CoupledStep {
+  double x = 0.0;
+  Evaluation r1, r2;
+  double aim = 0.0; // response 1 aimed at
+};
+struct CoupledResult {
+  bool converged = false;
+  std::vector<CoupledStep> steps;
+  std::string message;
+};
+CoupledResult
+coupled_band_search(double t1, double t2, double tolerance, double x_resolution, int steps,
+                    double xa, Evaluation a1, Evaluation a2, double xb, double b1,
+                    const std::function<std::pair<Evaluation, Evaluation>(double x)>& evaluate);
 
 // Mean and standard error of the mean of replicate values.
 Evaluation summarize(double x, std::vector<double> replicates);

@@ -73,6 +73,10 @@ config::Schema make_schema() {
       config::key("vmax_hi", Type::Real, Dim::Velocity, "80mm/s", "Bracket of V_max: high end.", 0),
       config::key("energy_tolerance", Type::Real, Dim::None, "0.1",
                   "V_max stage: relative tolerance on the cumulative flow energy.", 0, 10),
+      config::key("coupled_steps", Type::Integer, Dim::None, "3",
+                  "Steps of mu_pp within VE1's tolerance when the VE2 ceiling misses its target "
+                  "(0: off).",
+                  0, 20),
       config::key("replicates", Type::Integer, Dim::None, "2", "Runs per trial (shifted beds).", 1,
                   100),
       config::key("max_evaluations", Type::Integer, Dim::None, "8",
@@ -239,16 +243,15 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     r.message = "fixed in the study config, not calibrated";
     return r;
   };
-  const SearchResult s1 =
-      cfg.real("calibrate", "mu_pp") > 0.0
-          ? fixed(cfg.real("calibrate", "mu_pp"))
-          : st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"), cfg.real("calibrate", "mu_pp_hi"),
-                     t1, tol, res,
-                     [&](double mu) { return st.repose_trial("ve1", ve1, mu, mu_pv0, mu); });
+  SearchResult s1 = cfg.real("calibrate", "mu_pp") > 0.0
+                        ? fixed(cfg.real("calibrate", "mu_pp"))
+                        : st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"),
+                                   cfg.real("calibrate", "mu_pp_hi"), t1, tol, res, [&](double mu) {
+                                     return st.repose_trial("ve1", ve1, mu, mu_pv0, mu);
+                                   });
   nlohmann::json summary;
   summary["study"] = "calibrate";
-  summary["stages"]["mu_pp"] = stage_json(s1, t1, tol);
-  const double mu_pp = s1.x;
+  const double mu_pp1 = s1.x;
 
   const double t2 = cfg.real("calibrate", "target_ve2") / deg;
   SearchResult s2;
@@ -256,8 +259,76 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     s2 = fixed(cfg.real("calibrate", "mu_pv"));
   else if (s1.converged)
     s2 = st.stage("ve2", cfg.real("calibrate", "mu_pv_lo"), cfg.real("calibrate", "mu_pv_hi"), t2,
-                  tol, res, [&](double mu) { return st.repose_trial("ve2", ve2, mu_pp, mu, mu); });
+                  tol, res, [&](double mu) { return st.repose_trial("ve2", ve2, mu_pp1, mu, mu); });
+  // Coupled step. The VE2 angle at the top of the mu_pv bracket (a plate the beads can hardly
+  // slide on) is a ceiling set by mu_pp; with equal targets it lies about half a degree below
+  // the VE1 angle, so a mu_pp accepted near the low edge of VE1's tolerance can leave VE2
+  // unreachable. VE1 fixes mu_pp only to within its tolerance band, so when the ceiling misses,
+  // mu_pp is moved inside that band (coupled_band_search: from the accepted value up to the
+  // lowest mu_pp whose VE1 angle was above the band) until VE1 and the VE2 ceiling both meet
+  // their targets. The tolerances are not changed.
+  const double pv_hi = cfg.real("calibrate", "mu_pv_hi");
+  nlohmann::json coupled_json;
+  if (cfg.integer("calibrate", "coupled_steps") > 0 && s1.converged && !s1.history.empty() &&
+      !s2.converged && s2.history.size() == 2 && s2.history[1].mean < t2 - tol &&
+      s2.history[0].mean < s2.history[1].mean) {
+    Evaluation a1 = s1.best, a2 = s2.history[1]; // VE1 and VE2 ceiling at the low band end
+    double mu_a = s1.x, mu_b = cfg.real("calibrate", "mu_pp_hi");
+    double b1 = NAN;
+    for (const Evaluation& e : s1.history)
+      if (e.x > mu_a && e.mean > t1 + tol && e.x <= mu_b) {
+        mu_b = e.x;
+        b1 = e.mean;
+      }
+    if (std::isnan(b1)) b1 = s1.history.size() > 1 ? s1.history[1].mean : t1 + tol;
+    if (st.root && !ctx.quiet)
+      std::printf("pstac: VE2 ceiling %.2f deg at mu_pv = %.4g misses its target: moving mu_pp "
+                  "within VE1's band [%.4g, %.4g]\n",
+                  a2.mean, pv_hi, mu_a, mu_b);
+    const CoupledResult c = coupled_band_search(
+        t1, t2, tol, res, static_cast<int>(cfg.integer("calibrate", "coupled_steps")), mu_a, a1, a2,
+        mu_b, b1, [&](double mu) {
+          const Evaluation v1 = st.repose_trial("ve1", ve1, mu, mu_pv0, mu);
+          const Evaluation v2 = st.repose_trial("ve2", ve2, mu, pv_hi, pv_hi);
+          if (st.root && !ctx.quiet)
+            std::printf("pstac: coupled step: mu_pp = %.4g -> VE1 %.2f deg, VE2 at mu_pv = %.4g "
+                        "%.2f deg\n",
+                        mu, v1.mean, pv_hi, v2.mean);
+          return std::make_pair(v1, v2);
+        });
+    coupled_json["steps"] = nlohmann::json::array();
+    for (const CoupledStep& k : c.steps) {
+      coupled_json["steps"].push_back(
+          {{"mu_pp", k.x}, {"ve1", k.r1.mean}, {"ve2", k.r2.mean}, {"aim_ve1", k.aim}});
+      Evaluation e2 = k.r2;
+      e2.x = pv_hi;
+      s1.history.push_back(k.r1);
+      s2.history.push_back(e2);
+    }
+    coupled_json["converged"] = c.converged;
+    coupled_json["message"] = c.message;
+    if (c.converged) {
+      const CoupledStep& k = c.steps.back();
+      s1.x = k.x;
+      s1.best = k.r1;
+      s1.message += fmt::format("; moved to {:.4g} within the tolerance (coupled step) so that "
+                                "VE2 reaches its target",
+                                k.x);
+      s2.converged = true;
+      s2.x = pv_hi;
+      s2.best = k.r2;
+      s2.best.x = pv_hi;
+      s2.message += fmt::format("; coupled step: with mu_pp = {:.4g} VE2 reaches its target at "
+                                "mu_pv = {:.4g}",
+                                k.x, pv_hi);
+    } else {
+      s2.message += "; coupled step: " + c.message;
+    }
+  }
+  summary["stages"]["mu_pp"] = stage_json(s1, t1, tol);
   summary["stages"]["mu_pv"] = stage_json(s2, t2, tol);
+  if (!coupled_json.is_null()) summary["stages"]["coupled"] = coupled_json;
+  const double mu_pp = s1.x;
   const double mu_pv = s1.converged ? s2.x : mu_pv0;
 
   // Stage 3: V_max of every pair of the particle material from the flow energy.

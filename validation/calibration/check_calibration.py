@@ -26,8 +26,12 @@ def main():
     for stage, key, col in (("ve1", "mu_pp", "mu_pp"), ("ve2", "mu_pv", "mu_pv")):
         st = summary["stages"][key]
         target, tol = st["target"], st["tolerance"]
+        # The accepted trial: the stage's value, and for VE2 the final mu_pp too (the coupled
+        # step runs VE2 at several mu_pp).
         sel = [r for r in rows if r["stage"] == stage and
-               math.isclose(float(r[col]), st["value"], rel_tol=1e-5)]
+               math.isclose(float(r[col]), st["value"], rel_tol=1e-5) and
+               (stage == "ve1" or math.isclose(float(r["mu_pp"]), summary["mu_pp"],
+                                                rel_tol=1e-5))]
         if not sel:
             report(False, f"{key}: no trial at the reported value {st['value']}")
             continue

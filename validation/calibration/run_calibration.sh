@@ -8,9 +8,20 @@ py=${PSTAC_PYTHON:-/usr/bin/python3}
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
-# The default test run keeps one replicate per trial (its time budget); the config has 2.
+# Reduced: the config as shipped (2000-bead VEs, 3 replicates per trial: one run's angle
+# scatters by 1-2.5 deg between realizations, see docs/calibration.md).
+# Round-off probes of the test's reliability (not used by ctest): PSTAC_CAL_RANKS (default 2)
+# and PSTAC_CAL_TIMESTEP_FRACTION (copies of the VE configs with that time-step fraction).
+ranks=${PSTAC_CAL_RANKS:-2}
 args=(--set output.dir=study)
-[[ $size == reduced ]] && args+=(--set calibrate.replicates=1)
+if [[ -n ${PSTAC_CAL_TIMESTEP_FRACTION:-} ]]; then
+  for ve in 1 2; do
+    sed -e "s|^include = \.\./|include = $src/config/|" \
+        -e "s|^timestep_fraction = .*|timestep_fraction = $PSTAC_CAL_TIMESTEP_FRACTION|" \
+        "$src/config/calibration/glass-ve$ve-small.ini" > "ve$ve.ini"
+    args+=(--set calibrate.ve$ve="$work/ve$ve.ini")
+  done
+fi
 if [[ $size == full ]]; then
   # The thesis' 8000-bead beds, three replicates per trial.
   args+=(--set calibrate.ve1="$src/config/calibration/glass-ve1.ini"
@@ -18,7 +29,7 @@ if [[ $size == full ]]; then
          --set calibrate.replicates=3 --set calibrate.max_evaluations=10)
 fi
 status=0
-"$mpiexec" --oversubscribe -n 2 "$pstac" "$src/config/calibrate-glass-beads.ini" "${args[@]}" \
+"$mpiexec" --oversubscribe -n "$ranks" "$pstac" "$src/config/calibrate-glass-beads.ini" "${args[@]}" \
   || status=$?
 echo "study exit status: $status (0: converged, 3: not converged)"
 "$py" "$src/validation/calibration/check_calibration.py" study "$pstac"

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 using namespace pstac::studies;
 
@@ -55,6 +56,40 @@ TEST_CASE("bracket search converges from both sides on a saturating response", "
   REQUIRE(r.converged);
   CHECK(r.x == Approx(-0.15 * std::log(1.0 - 21.5 / 30.0)).margin(0.01));
   CHECK(r.history.size() <= 8);
+}
+
+TEST_CASE("coupled band search moves x inside the first target's band", "[studies]") {
+  // Response 1 (VE1) rises steeply; response 2 (the VE2 ceiling) sits 0.5 below it. The first
+  // stage accepted x = 0.515 (20.6, inside 21.5 +- 1) where response 2 is 20.1 (outside).
+  auto r1 = [](double x) { return 40.0 * x; };
+  int calls = 0;
+  auto eval = [&](double x) {
+    ++calls;
+    return std::make_pair(summarize(x, {r1(x)}), summarize(x, {r1(x) - 0.5}));
+  };
+  const CoupledResult c =
+      coupled_band_search(21.5, 21.5, 1.0, 0.005, 3, 0.515, summarize(0.515, {20.6}),
+                          summarize(0.515, {20.1}), 0.5656, 22.63, eval);
+  REQUIRE(c.converged);
+  REQUIRE(c.steps.size() == 1);
+  CHECK(calls == 1);
+  // Both misfits equal: r1 = 21.75, r2 = 21.25.
+  CHECK(c.steps[0].aim == Approx(21.75));
+  CHECK(c.steps[0].r1.mean == Approx(21.75).margin(0.05));
+  CHECK(c.steps[0].r2.mean == Approx(21.25).margin(0.05));
+}
+
+TEST_CASE("coupled band search gives up when the targets are incompatible", "[studies]") {
+  // Response 2 is 2.5 below response 1: no x meets both within 1.
+  auto eval = [](double x) {
+    return std::make_pair(summarize(x, {40.0 * x}), summarize(x, {40.0 * x - 2.5}));
+  };
+  const CoupledResult c =
+      coupled_band_search(21.5, 21.5, 1.0, 0.005, 3, 0.515, summarize(0.515, {20.6}),
+                          summarize(0.515, {18.1}), 0.5656, 22.63, eval);
+  CHECK_FALSE(c.converged);
+  CHECK(c.steps.size() <= 3);
+  for (const CoupledStep& k : c.steps) CHECK(k.r1.mean <= 22.63);
 }
 
 TEST_CASE("bracket search works for a falling response too", "[studies]") {
