@@ -5,11 +5,10 @@ if(TARGET pstac)
   add_test(NAME validation/glass_calibration
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reduced reduced)
-  # Label long, not validation: on the reduced 2000-bead VEs with one replicate the VE2 angle
-  # at mu_pv = 1.5 scatters by about 1 deg between realizations (a change of round-off is
-  # enough), and its ceiling lies within that of the 21.5 deg target, so the study converges
-  # in some realizations and not in others (docs/calibration.md, "Known problems").
-  set_tests_properties(validation/glass_calibration PROPERTIES LABELS long TIMEOUT 900
+  # 3 replicates per trial and the study's coupled step make it converge in every realization
+  # tried (round-off changed by the time-step fraction; docs/calibration.md, "Results"); about
+  # 33 VE runs: 2.5 min on idle cores, longer when the cores are shared.
+  set_tests_properties(validation/glass_calibration PROPERTIES LABELS validation TIMEOUT 900
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
                        FAIL_REGULAR_EXPRESSION "FAIL ")
   add_test(NAME validation/glass_calibration_full
