@@ -10,8 +10,9 @@ mkdir -p "$work"
 cd "$work"
 # Reduced: the config as shipped (2000-bead VEs, 3 replicates per trial: one run's angle
 # scatters by 1-2.5 deg between realizations, see docs/calibration.md).
-# Round-off probes of the test's reliability (not used by ctest): PSTAC_CAL_RANKS (default 2)
-# and PSTAC_CAL_TIMESTEP_FRACTION (copies of the VE configs with that time-step fraction).
+# Round-off probe of the test's reliability (not used by ctest): PSTAC_CAL_TIMESTEP_FRACTION
+# (copies of the VE configs with that time-step fraction). PSTAC_CAL_RANKS (default 2) sets the
+# rank count (1 rank reproduces the 2-rank angles to 6 digits: no independent realization).
 ranks=${PSTAC_CAL_RANKS:-2}
 args=(--set output.dir=study)
 if [[ -n ${PSTAC_CAL_TIMESTEP_FRACTION:-} ]]; then
