@@ -8,13 +8,16 @@ py=${PSTAC_PYTHON:-/usr/bin/python3}
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
-# Reduced: the config as shipped (2000-bead VEs, 3 replicates per trial: one run's angle
-# scatters by 1-2.5 deg between realizations, see docs/calibration.md).
+# Reduced: the config as shipped (2000-bead VEs, 8 replicates per trial, set here too so that
+# the test does not follow edits of the config: one run's angle scatters by 1-2.5 deg between
+# realizations; 3-replicate means by up to 2 deg, which failed 1 of 4 realizations, see
+# docs/calibration.md).
 # Round-off probe of the test's reliability (not used by ctest): PSTAC_CAL_TIMESTEP_FRACTION
 # (copies of the VE configs with that time-step fraction). PSTAC_CAL_RANKS (default 2) sets the
 # rank count (1 rank reproduces the 2-rank angles to 6 digits: no independent realization).
 ranks=${PSTAC_CAL_RANKS:-2}
 args=(--set output.dir=study)
+if [[ $size == reduced ]]; then args+=(--set calibrate.replicates=8); fi
 if [[ -n ${PSTAC_CAL_TIMESTEP_FRACTION:-} ]]; then
   for ve in 1 2; do
     sed -e "s|^include = \.\./|include = $src/config/|" \
