@@ -27,7 +27,7 @@ DecomposedDeviceRun::DecomposedDeviceRun(dem::Solver& solver)
 void DecomposedDeviceRun::push() {
   dev_.upload_decomposed(solver_.particles, solver_.owned_count(), solver_.neighbor_list(),
                          solver_.pair_history(), solver_.wall_history(), solver_.walls());
-  sources_ = solver_.halo().sources();
+  dev_.set_halo_sources(solver_.halo().sources());
   pulled_ = true;
 }
 
@@ -49,7 +49,7 @@ void DecomposedDeviceRun::step(long n) {
       last_on_host_ = true;
       ++host_rebuilds_;
     } else {
-      dev_.download_motion(sources_, solver_.particles);
+      dev_.download_motion(solver_.particles);
       solver_.update_ghosts();
       dev_.upload_ghost_motion(solver_.particles);
       dev_.forces_kick_step(k == n - 1);

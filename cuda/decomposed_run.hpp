@@ -37,8 +37,7 @@ private:
 
   dem::Solver& solver_;
   DeviceDem dev_;
-  std::vector<std::int32_t> sources_; // owned slots the halo reads
-  bool last_on_host_ = true;          // the last step's forces came from the solver
+  bool last_on_host_ = true; // the last step's forces came from the solver
   bool pulled_ = true;
   long host_rebuilds_ = 0;
 };

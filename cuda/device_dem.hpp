@@ -119,8 +119,10 @@ public:
   // First half kick and drift of the owned particles (and the walls' motion); returns whether
   // one of them moved more than skin/2 since the upload.
   bool kick_drift_step();
-  // x, v and ω of owned slots `idx` into the same slots of p.
-  void download_motion(const std::vector<std::int32_t>& idx, dem::ParticleStore& p) const;
+  // The owned slots the host's halo reads (Halo::sources()), after each upload_decomposed().
+  void set_halo_sources(const std::vector<std::int32_t>& idx);
+  // x, v and ω of those slots into the same slots of p (device buffers kept between steps).
+  void download_motion(dem::ParticleStore& p) const;
   // x, v and ω of p's ghost slots [owned, p.size()) onto the device.
   void upload_ghost_motion(const dem::ParticleStore& p);
   // Pair and wall forces and the second half kick; writes the per-wall forces when asked.

@@ -145,19 +145,28 @@ bool DeviceDem::kick_drift_step() {
   return m.flags_host->exceeded_step == 0;
 }
 
-void DeviceDem::download_motion(const std::vector<std::int32_t>& idx, dem::ParticleStore& p) const {
+void DeviceDem::set_halo_sources(const std::vector<std::int32_t>& idx) {
   Impl& m = *impl_;
+  m.halo_idx_host = idx;
+  m.halo_idx.resize(std::max<std::size_t>(idx.size(), 1));
+  m.halo_packed.resize(std::max<std::size_t>(3 * idx.size(), 1));
+  m.halo_host.resize(3 * idx.size());
+  to_device(m.halo_idx, idx.data(), 0, idx.size(), m.stream);
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream)); // idx may change once this returns
+}
+
+void DeviceDem::download_motion(dem::ParticleStore& p) const {
+  Impl& m = *impl_;
+  const std::vector<std::int32_t>& idx = m.halo_idx_host;
   const int k = static_cast<int>(idx.size());
   if (k == 0) return;
-  DeviceBuffer<std::int32_t> d_idx(idx.size());
-  to_device(d_idx, idx.data(), 0, idx.size(), m.stream);
-  DeviceBuffer<Vec3> packed(3 * idx.size());
-  launch_gather(m.x.data(), packed.data(), d_idx.data(), k, m.stream);
-  launch_gather(m.v.data(), packed.data() + k, d_idx.data(), k, m.stream);
-  launch_gather(m.w.data(), packed.data() + 2 * k, d_idx.data(), k, m.stream);
-  std::vector<Vec3> h(3 * idx.size());
-  to_host(h.data(), packed, 0, h.size(), m.stream);
+  Vec3* packed = m.halo_packed.data();
+  launch_gather(m.x.data(), packed, m.halo_idx.data(), k, m.stream);
+  launch_gather(m.v.data(), packed + k, m.halo_idx.data(), k, m.stream);
+  launch_gather(m.w.data(), packed + 2 * k, m.halo_idx.data(), k, m.stream);
+  to_host(m.halo_host.data(), m.halo_packed, 0, m.halo_host.size(), m.stream);
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+  const std::vector<Vec3>& h = m.halo_host;
   for (int a = 0; a < k; ++a) {
     p.x[idx[a]] = h[a];
     p.v[idx[a]] = h[k + a];

@@ -143,6 +143,11 @@ struct DeviceDem::Impl {
   // Per owned row of a decomposed upload: entries k < split have a lower-gid partner, whose
   // spring the host stores seen from that partner (the opposite sign of the device's).
   std::vector<std::int32_t> host_split;
+  // The halo's source slots (set_halo_sources) and the per-step staging of their motion.
+  std::vector<std::int32_t> halo_idx_host;
+  DeviceBuffer<std::int32_t> halo_idx;
+  DeviceBuffer<Vec3> halo_packed;
+  std::vector<Vec3> halo_host;
   long since_build = 0;
 
   ParticleView pview(int owned) {

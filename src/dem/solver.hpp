@@ -144,7 +144,7 @@ public:
   std::vector<ContactHistory>& wall_history() { return wall_history_; }
   const std::vector<Vec3>& images() const { return image_; }
   // This rank's force on each wall during the last step (not reduced over ranks).
-  std::vector<Vec3>& local_wall_forces() { return wall_force_; }
+  const std::vector<Vec3>& local_wall_forces() const { return wall_force_; }
 
 private:
   // solver_rebuild.cpp

@@ -14,10 +14,10 @@
 // the mesh load in another order, so the two paths differ by round-off that a colliding bed
 // amplifies. The yardstick is a second CPU run from positions perturbed by 1e-11 d. At every
 // checkpoint where that run is within 1e-3 d of the first, the GPU must be at least as close
-// to the CPU in positions and velocities, and its mesh forces and torques within
-// max(10 × the perturbed run's relative difference, 1e-9) of the CPU's (10×: the load is a
-// sum of many contacts whose order differs, on top of the trajectories' round-off). At least
-// two checkpoints per case must be compared. Exits 77 when no GPU is visible.
+// to the CPU in positions, velocities and each mesh's force and torque (relative, with a
+// floor of 1e-12): the 1e-11 d perturbation moves each contact's load by about 1e-8 of it,
+// far above the summation-order round-off of a sum of contacts. At least two checkpoints
+// per case must be compared. Exits 77 when no GPU is visible.
 #include "dem/gather.hpp"
 #include "dem/solver.hpp"
 #include "device_info.hpp"
@@ -145,7 +145,7 @@ bool run_case(const Case& c) {
       const double fr = rel(bc[m]->local_force(), br[m]->local_force());
       const double tg = rel(bc[m]->local_torque(), bg[m]->local_torque());
       const double tr = rel(bc[m]->local_torque(), br[m]->local_torque());
-      const bool load_ok = fg <= std::max(10.0 * fr, 1e-9) && tg <= std::max(10.0 * tr, 1e-9);
+      const bool load_ok = fg <= std::max(fr, 1e-12) && tg <= std::max(tr, 1e-12);
       if (linear) pass = pass && load_ok;
       const Vec3 f = bc[m]->local_force(), t = bc[m]->local_torque();
       std::printf("    mesh %s: cpu F = (%.6e %.6e %.6e) N, T = (%.6e %.6e %.6e) N m, %zu "
