@@ -87,16 +87,18 @@ struct Model {
 
 // Bytes the kernels must move per particle-step (each particle's data read or written once
 // per kernel; neighbours' data counted as cache hits because particles are cell-sorted):
-//   kick+drift: reads flags 4, v 24, f 24, mass 8, x 24, x_build 24; writes v 24, x 24 (156);
-//               with rotation also reads ω 24, torque 24, inertia 8, writes ω 24 (+80).
+//   kick+drift (the previous step's second half kick and this step's first, then the
+//               drift): reads flags 4, v 24, f 24, mass 8, x 24, x_build 24; writes v 24,
+//               x 24 (156); with rotation also reads ω 24, torque 24, inertia 8, writes ω 24
+//               (+80).
 //   forces: reads x 24, v 24, radius 8, mass 8, material 4, flags 4, count 4, 4 per list
-//           entry; writes f 24, v 24 (124 + 4E); with rotation reads ω 24, inertia 8 and
-//           writes torque 24, ω 24 (+80); with history reads and writes the 8-byte touch
-//           mask (+16) and the 24-byte spring of each entry in contact (+48 C).
+//           entry; writes f 24 (100 + 4E); with rotation reads ω 24 and writes torque 24
+//           (+48); with history reads and writes the 8-byte touch mask (+16) and the
+//           24-byte spring of each entry in contact (+48 C).
 // E = list entries per particle, C = entries in contact per particle (both directions).
 double bytes_per_particle_step(const Model& m, double E, double C) {
-  double b = 156.0 + 124.0 + 4.0 * E;
-  if (m.rotation) b += 160.0;
+  double b = 156.0 + 100.0 + 4.0 * E;
+  if (m.rotation) b += 128.0;
   if (m.tangential == dem::TangentialLaw::History) b += 16.0 + 48.0 * C;
   return b;
 }

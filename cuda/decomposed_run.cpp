@@ -52,7 +52,7 @@ void DecomposedDeviceRun::step(long n) {
       dev_.download_motion(solver_.particles);
       solver_.update_ghosts();
       dev_.upload_ghost_motion(solver_.particles);
-      dev_.forces_kick_step(k == n - 1);
+      dev_.forces_step(k == n - 1);
       last_on_host_ = false;
     }
   }

@@ -267,7 +267,7 @@ void DeviceDem::Impl::run(long steps) {
     // CPU's MeshSearch does), so the displacement check stays on where meshes are.
     const bool check = !settings.interval_rebuild || !meshes.empty();
     for (int b = 0; b < batch; ++b) {
-      launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), b, check, stream);
+      kick_drift(b, check);
       if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
       // A mesh that moved skin/2 always triggers a rebuild (also with interval rebuilds:
       // its candidates would be incomplete).
@@ -275,6 +275,8 @@ void DeviceDem::Impl::run(long steps) {
       if (rebuild_due && b == batch - 1) break;
       forces(b, true, done + b + 1 == steps);
     }
+    // Every step launched after one that exceeded skin/2 returned at once: nothing is pending
+    // on the device then, and the branch below evaluates that step again.
     read_flags();
     const int exceeded = flags_host->exceeded_step;
     if (exceeded < batch || rebuild_due) {
@@ -292,6 +294,7 @@ void DeviceDem::Impl::run(long steps) {
       since_build += batch;
     }
   }
+  settle_kick();
 }
 
 DeviceDem::DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParams>& pairs,

@@ -37,7 +37,9 @@ struct DeviceStats {
 
 // The same velocity-Verlet step as dem::Solver, for one rank that owns every particle:
 // half kick + drift, rebuild (cell sort, full Verlet list, history remap) when a particle
-// moved more than skin/2, pair and wall forces, half kick. Periodic axes by minimum image.
+// moved more than skin/2, pair and wall forces, half kick (applied by the next step's kick
+// kernel, or at the end of run(): the force kernel must not change velocities its neighbours
+// read). Periodic axes by minimum image.
 // Physics comes from the PSTAC_HD functions the CPU solver calls.
 class DeviceDem {
 public:
@@ -106,7 +108,7 @@ public:
   // dem::Solver keeps the decomposition, migrates and rebuilds; between its rebuilds the
   // device integrates and computes forces with the host's rows. One step is
   //   kick_drift_step() → host: clock, rebuild due? → no: ghost motion through the host's
-  //   halo (download_motion, Halo::update, upload_ghost_motion), forces_kick_step();
+  //   halo (download_motion, Halo::update, upload_ghost_motion), forces_step();
   //   yes: download_decomposed(), the host finishes the step, upload_decomposed().
   // Uploads the local store `p` (owned slots [0, owned), ghosts after, positions as on the
   // host: ghosts keep their owner's bits, pairs are formed by minimum image), the owned rows
@@ -116,7 +118,8 @@ public:
                          const std::vector<dem::ContactHistory>& pair_history,
                          const std::vector<dem::ContactHistory>& wall_history,
                          const std::vector<dem::Wall>& walls);
-  // First half kick and drift of the owned particles (and the walls' motion); returns whether
+  // The previous step's second half kick (when forces_step() left it pending), the first
+  // half kick and the drift of the owned particles (and the walls' motion); returns whether
   // one of them moved more than skin/2 since the upload.
   bool kick_drift_step();
   // The owned slots the host's halo reads (Halo::sources()), after each upload_decomposed().
@@ -125,10 +128,11 @@ public:
   void download_motion(dem::ParticleStore& p) const;
   // x, v and ω of p's ghost slots [owned, p.size()) onto the device.
   void upload_ghost_motion(const dem::ParticleStore& p);
-  // Pair and wall forces and the second half kick; writes the per-wall forces when asked.
-  void forces_kick_step(bool wall_out);
-  // Owned x, v, ω, force and torque into p's first owned slots, and the histories in the
-  // layout upload_decomposed() took them (entries out of contact: zero).
+  // Pair and wall forces; the second half kick stays pending until the next
+  // kick_drift_step() or download_decomposed(). Writes the per-wall forces when asked.
+  void forces_step(bool wall_out);
+  // Owned x, v, ω, force and torque into p's first owned slots (after any pending kick), and
+  // the histories in the layout upload_decomposed() took them (entries out of contact: zero).
   void download_decomposed(dem::ParticleStore& p, std::vector<dem::ContactHistory>& pair_history,
                            std::vector<dem::ContactHistory>& wall_history) const;
 

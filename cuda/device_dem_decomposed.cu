@@ -133,13 +133,13 @@ void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
   m.have_list = true;
   m.forces_valid = true; // the host computed this step's forces
+  m.kick_pending = false; // and kicked
 }
 
 bool DeviceDem::kick_drift_step() {
   Impl& m = *impl_;
   m.reset_exceeded();
-  launch_kick_drift(m.pview(m.n), m.sp, m.x_build.data(), m.flags_dev.data(), 0,
-                    !m.settings.interval_rebuild, m.stream);
+  m.kick_drift(0, !m.settings.interval_rebuild);
   if (m.walls_move) launch_move_walls(m.wview(), m.sp, m.flags_dev.data(), 0, m.stream);
   m.read_flags();
   return m.flags_host->exceeded_step == 0;
@@ -186,7 +186,7 @@ void DeviceDem::upload_ghost_motion(const dem::ParticleStore& p) {
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
 }
 
-void DeviceDem::forces_kick_step(bool wall_out) {
+void DeviceDem::forces_step(bool wall_out) {
   Impl& m = *impl_;
   m.forces(0, true, wall_out);
   m.read_flags();
@@ -197,6 +197,7 @@ void DeviceDem::download_decomposed(dem::ParticleStore& p,
                                     std::vector<dem::ContactHistory>& wall_history) const {
   Impl& m = *impl_;
   const cudaStream_t s = m.stream;
+  m.settle_kick(); // the host expects the step's end velocities
   // DeviceBuffer::download copies on the legacy stream, which does not wait for ours.
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
   const std::size_t n = m.n;

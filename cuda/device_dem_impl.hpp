@@ -139,6 +139,9 @@ struct DeviceDem::Impl {
   GridView grid;
   DeviceStats stats;
   bool forces_valid = false;
+  // The last forces evaluated have not been applied by their second half kick yet (the
+  // next kick_drift or settle_kick does it; see integrate.cu).
+  bool kick_pending = false;
   bool decomposed = false; // rows come from the host solver (upload_decomposed)
   // Per owned row of a decomposed upload: entries k < split have a lower-gid partner, whose
   // spring the host stores seen from that partner (the opposite sign of the device's).
@@ -260,16 +263,31 @@ struct DeviceDem::Impl {
                      "the contact stiffness (lower [simulation] timestep_fraction)");
   }
 
-  void forces(int step, bool kick, bool wall_out) {
+  // Forces of batch step `step`; a step of the run (not the initial evaluation) leaves its
+  // second half kick pending.
+  void forces(int step, bool of_step, bool wall_out) {
     if (wall_out && n_walls > 0) wall_force.resize(static_cast<std::size_t>(n_walls) * n);
-    const bool with_meshes = !meshes.empty();
-    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, kick && !with_meshes,
-                  wall_out, stream);
-    if (with_meshes) {
+    launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, wall_out, stream);
+    if (!meshes.empty()) {
       launch_mesh_forces(pview(n), mview(), mesh_states.data() + step * meshes.size(),
-                         pairs_dev.data(), sp, flags_dev.data(), step, kick, wall_out, stream);
+                         pairs_dev.data(), sp, flags_dev.data(), step, wall_out, stream);
       if (wall_out) loads_valid = true;
     }
+    kick_pending = of_step;
+  }
+
+  void kick_drift(int step, bool check) {
+    launch_kick_drift(pview(n), sp, x_build.data(), flags_dev.data(), step, check, kick_pending,
+                      stream);
+    kick_pending = false;
+  }
+
+  // Applies a pending second half kick (the velocities are then those of the step's end).
+  void settle_kick() {
+    if (!kick_pending) return;
+    launch_finish_kick(pview(n), sp, flags_dev.data(), stream);
+    kick_pending = false;
+    read_flags();
   }
 
   void run(long steps); // batches of steps with rebuilds (device_dem.cu)

@@ -21,11 +21,15 @@ inline int blocks_for(int n) {
   return (n + kBlock - 1) / kBlock;
 }
 
-// integrate.cu: first half kick + drift of step `step`; records in flags->exceeded_step
-// the step at which some particle moved more than skin/2 since x_build (when `check`).
-// Does nothing if an earlier step of the batch already exceeded it.
+// integrate.cu: the previous step's deferred second half kick (when `pending`), the first
+// half kick and the drift of step `step`; records in flags->exceeded_step the step at which
+// some particle moved more than skin/2 since x_build (when `check`). Does nothing if an
+// earlier step of the batch already exceeded it.
 void launch_kick_drift(const ParticleView& p, const StepParams& sp, const Vec3* x_build,
-                       DeviceFlags* flags, int step, bool check, cudaStream_t s);
+                       DeviceFlags* flags, int step, bool check, bool pending, cudaStream_t s);
+// The deferred second half kick of the last step evaluated (end of a run, before a download).
+void launch_finish_kick(const ParticleView& p, const StepParams& sp, DeviceFlags* flags,
+                        cudaStream_t s);
 // Moves the walls by velocity · dt (as the CPU solver does each step), same guard.
 void launch_move_walls(const WallView& wv, const StepParams& sp, DeviceFlags* flags, int step,
                        cudaStream_t s);
@@ -33,12 +37,12 @@ void launch_move_walls(const WallView& wv, const StepParams& sp, DeviceFlags* fl
 // pair_forces.cu: copies the material pair table to constant memory (at most kMaxPairs).
 constexpr int kMaxPairs = 64;
 void set_pair_table(const dem::PairParams* pairs, int count);
-// Forces and torques of step `step` (pairs from the full list, then walls), followed by the
-// second half kick when `kick`. Skipped when a particle exceeded skin/2 at this step or an
+// Forces and torques of step `step` (pairs from the full list, then walls); the second half
+// kick is left to the next launch_kick_drift or launch_finish_kick. Skipped when a particle exceeded skin/2 at this step or an
 // earlier one (the host rebuilds and evaluates again). When `wall_out`, writes each
 // particle's force on each wall to wv.force_out.
 void launch_forces(const ParticleView& p, const NeighborView& nl, const WallView& wv,
-                   const StepParams& sp, DeviceFlags* flags, int step, bool kick, bool wall_out,
+                   const StepParams& sp, DeviceFlags* flags, int step, bool wall_out,
                    cudaStream_t s);
 
 // cell_sort.cu: wraps positions along periodic axes and gives each owned particle its cell
@@ -87,12 +91,12 @@ void launch_move_mesh(const MeshDeviceView& m, const MeshStepState* state, const
 void launch_mesh_candidates(const ParticleView& p, const MeshDeviceView& m, const StepParams& sp,
                             Vec3* tri_lo, Vec3* tri_hi, std::int32_t* count,
                             const std::int32_t* offsets, std::int32_t* out, cudaStream_t s);
-// Adds the mesh contacts of step `step` to the forces launch_forces() wrote (launched with
-// kick = false), then does the second half kick when `kick`. states[m]: mesh m at this step.
+// Adds the mesh contacts of step `step` to the forces launch_forces() wrote (the kick is
+// deferred as there). states[m]: mesh m at this step.
 // When `load_out`, writes each particle's load on each mesh (force_out, torque_out, count_out).
 void launch_mesh_forces(const ParticleView& p, const MeshesView& mv, const MeshStepState* states,
                         const dem::PairParams* pairs, const StepParams& sp, DeviceFlags* flags,
-                        int step, bool kick, bool load_out, cudaStream_t s);
+                        int step, bool load_out, cudaStream_t s);
 
 } // namespace pstac::cuda
 

@@ -5,7 +5,6 @@
 #include "cuda_check.hpp"
 #include "dem/contact/contact_law.hpp"
 #include "dem/integrator.hpp"
-#include "finish_particle.cuh"
 #include "kernels.hpp"
 #include "mesh/mesh_filter.hpp"
 
@@ -72,7 +71,7 @@ __global__ void candidates_kernel(ParticleView p, int nt, const Vec3* lo, const 
 template <bool AnyHistory>
 __global__ void mesh_forces_kernel(ParticleView p, MeshesView mv, const MeshStepState* states,
                                    const dem::PairParams* pairs, StepParams sp, DeviceFlags* flags,
-                                   int step, bool kick, bool load_out) {
+                                   int step, bool load_out) {
   if (flags->exceeded_step <= step) return; // as forces_kernel: the host evaluates again
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= p.n) return;
@@ -152,7 +151,8 @@ __global__ void mesh_forces_kernel(ParticleView p, MeshesView mv, const MeshStep
       md.count_out[i] = found;
     }
   }
-  finish_particle(p, sp, flags, step, i, f, t, vi, wi, mi, fixed_i, kick);
+  p.f[i] = f;
+  if (sp.rotation) p.t[i] = t;
 }
 
 } // namespace
@@ -180,16 +180,16 @@ void launch_mesh_candidates(const ParticleView& p, const MeshDeviceView& m, cons
 
 void launch_mesh_forces(const ParticleView& p, const MeshesView& mv, const MeshStepState* states,
                         const dem::PairParams* pairs, const StepParams& sp, DeviceFlags* flags,
-                        int step, bool kick, bool load_out, cudaStream_t s) {
+                        int step, bool load_out, cudaStream_t s) {
   if (p.n == 0 || mv.n == 0) return;
   bool history = false;
   for (int m = 0; m < mv.n; ++m) history = history || mv.m[m].history;
   if (history)
     mesh_forces_kernel<true>
-        <<<blocks_for(p.n), kBlock, 0, s>>>(p, mv, states, pairs, sp, flags, step, kick, load_out);
+        <<<blocks_for(p.n), kBlock, 0, s>>>(p, mv, states, pairs, sp, flags, step, load_out);
   else
     mesh_forces_kernel<false>
-        <<<blocks_for(p.n), kBlock, 0, s>>>(p, mv, states, pairs, sp, flags, step, kick, load_out);
+        <<<blocks_for(p.n), kBlock, 0, s>>>(p, mv, states, pairs, sp, flags, step, load_out);
   PSTAC_CUDA_CHECK(cudaGetLastError());
 }
 

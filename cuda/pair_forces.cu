@@ -1,9 +1,9 @@
 // Force kernel: one thread per owned particle sums its pair contacts (full list, rows in gid
-// order: no atomics, one summation order) and its wall contacts, then does the second kick.
+// order: no atomics, one summation order) and its wall contacts. It does not kick: other
+// threads read this particle's velocity (integrate.cu does the deferred second half kick).
 #include "cuda_check.hpp"
 #include "dem/contact/contact_law.hpp"
 #include "dem/integrator.hpp"
-#include "finish_particle.cuh"
 #include "kernels.hpp"
 
 #include <cstring>
@@ -44,7 +44,7 @@ __device__ bool touched(std::uint64_t mask, int k) {
 
 template <bool History, Laws L>
 __global__ void forces_kernel(ParticleView p, NeighborView nl, WallView wv, StepParams sp,
-                              DeviceFlags* flags, int step, bool kick, bool wall_out) {
+                              DeviceFlags* flags, int step, bool wall_out) {
   if (flags->exceeded_step <= step) return;
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= p.n) return;
@@ -145,7 +145,8 @@ __global__ void forces_kernel(ParticleView p, NeighborView nl, WallView wv, Step
     if (History) wv.touch[i] = wt_new;
   }
 
-  finish_particle(p, sp, flags, step, i, f, t, vi, wi, mi, fixed_i, kick);
+  p.f[i] = f;
+  if (sp.rotation) p.t[i] = t;
 }
 
 } // namespace
@@ -162,21 +163,21 @@ void set_pair_table(const dem::PairParams* pairs, int count) {
 }
 
 void launch_forces(const ParticleView& p, const NeighborView& nl, const WallView& wv,
-                   const StepParams& sp, DeviceFlags* flags, int step, bool kick, bool wall_out,
+                   const StepParams& sp, DeviceFlags* flags, int step, bool wall_out,
                    cudaStream_t s) {
   if (p.n == 0) return;
   const int g = blocks_for(p.n);
   if (sp.laws == 1)
     forces_kernel<false, Laws::LinearSlider>
-        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
   else if (sp.laws == 2)
     forces_kernel<true, Laws::LinearHistory>
-        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
   else if (sp.history)
-    forces_kernel<true, Laws::Any><<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+    forces_kernel<true, Laws::Any><<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
   else
     forces_kernel<false, Laws::Any>
-        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, kick, wall_out);
+        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
   PSTAC_CUDA_CHECK(cudaGetLastError());
 }
 
