@@ -39,10 +39,15 @@ void DecomposedDeviceRun::pull() {
 
 void DecomposedDeviceRun::step(long n) {
   for (long k = 0; k < n; ++k) {
+    // A step that inserts (a pour's batch) is finished on the host: advance_clock()
+    // inserts into the host store, which must hold the drifted state first.
+    const bool inserts = solver_.inserts_next_step(); // the same on every rank
     const bool moved = dev_.kick_drift_step();
     pulled_ = false;
+    if (inserts) pull();
     solver_.advance_clock();
-    if (solver_.rebuild_due(moved ? 1 : 0)) {
+    const bool due = solver_.rebuild_due(moved ? 1 : 0); // collective: every rank asks
+    if (inserts || due) {
       pull();
       solver_.finish_step(true);
       push();

@@ -13,7 +13,7 @@ namespace pstac::cuda {
 // Between the solver's rebuilds the device does the work of every step: both half kicks,
 // the drift, pair and wall forces; ghost motion goes through the solver's halo (host MPI:
 // pack on the device, Halo::update, unpack). A step whose drift moved a particle more than
-// skin/2 on some rank (or that is due by interval) is finished by the solver: state and
+// skin/2 on some rank (or that is due by interval, or inserts) is finished by the solver: state and
 // histories come down, the solver rebuilds, computes the forces and kicks, and the new
 // rows go up. So the rebuild logic exists once, on the host, and a rebuild costs a
 // round trip of the local state; the steps in between cost the kernels, one host
@@ -21,7 +21,8 @@ namespace pstac::cuda {
 class DecomposedDeviceRun {
 public:
   // Takes over the solver's current state (it computes its first forces if needed).
-  // Collective. The solver must have no meshes and no insertion still to come.
+  // Collective. The solver must have no meshes; steps that insert particles (pours) are
+  // finished on the host.
   explicit DecomposedDeviceRun(dem::Solver& solver);
   void step(long n); // collective
   // Brings the device state (owned x, v, ω, f, torque; pair and wall histories) into the

@@ -89,6 +89,42 @@ void DeviceDem::Impl::size_mesh_particles() {
   loads_valid = false;
 }
 
+void DeviceDem::Impl::restore_uploaded_springs() {
+  // On the host: this happens once per upload, and rows are short.
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
+  const std::vector<std::int64_t> g = gid.to_host();
+  const std::vector<std::int32_t> from = order.to_host(); // new particle i was upload row from[i]
+  const std::vector<std::int32_t> cnt = list.count.to_host(), idx = list.idx.to_host();
+  const std::size_t entries = static_cast<std::size_t>(std::max(list.capacity, 1)) * list.stride;
+  std::vector<Vec3> ht(entries), hr(sp.rolling_history ? entries : 0);
+  std::vector<std::uint64_t> touch(list.stride, 0);
+  const dem::ContactRows& rows = uploaded_rows;
+  for (int i = 0; i < n; ++i) {
+    const auto row = static_cast<std::size_t>(from[i]);
+    if (row >= rows.rows()) continue;
+    for (int k = 0; k < cnt[i]; ++k) {
+      const std::size_t e = static_cast<std::size_t>(k) * list.stride + i;
+      const std::int64_t partner = g[idx[e]];
+      for (std::int32_t q = rows.begin(row); q < rows.end(row); ++q) {
+        if (rows.partner(q) != partner) continue;
+        // Rows hold the lower-gid side's spring (as the solver); the device each side's own.
+        const double sign = partner < g[i] ? -1.0 : 1.0;
+        ht[e] = rows.history(q).tangential * sign;
+        if (sp.rolling_history) hr[e] = rows.history(q).rolling * sign;
+        if (k < 64) touch[i] |= std::uint64_t{1} << k;
+        break;
+      }
+    }
+  }
+  list.hist_t.upload(ht);
+  if (sp.rolling_history) list.hist_r.upload(hr);
+  list.touch.upload(touch);
+  // Those copies ran on the legacy stream, which the kernels' stream does not wait for.
+  PSTAC_CUDA_CHECK(cudaDeviceSynchronize());
+  uploaded_rows.clear();
+  have_uploaded_rows = false;
+}
+
 void DeviceDem::Impl::rebuild() {
   const int cells = grid.cells();
   keys.resize(n);
@@ -214,6 +250,8 @@ void DeviceDem::Impl::rebuild() {
     if (have_list)
       launch_history_remap(list_old.view(), gid_old.data(), list.view(), gid.data(), order.data(),
                            n, sp.rolling_history, stream);
+    else if (have_uploaded_rows)
+      restore_uploaded_springs();
     else {
       // No earlier list: no entry holds a spring. Entries k >= 64 are read whatever the
       // mask says, so the springs themselves start at zero too.
@@ -380,6 +418,48 @@ void DeviceDem::upload(const dem::ParticleStore& p) {
   m.setup_grid();
   m.have_list = false;
   m.forces_valid = false;
+  m.kick_pending = false;
+  m.uploaded_rows.clear();
+  m.have_uploaded_rows = false;
+}
+
+void DeviceDem::upload(const dem::ParticleStore& p, const dem::ContactRows& rows,
+                       const std::vector<dem::ContactHistory>& walls) {
+  upload(p);
+  Impl& m = *impl_;
+  if (!m.sp.history) return; // no law reads springs
+  if (rows.rows() != p.size())
+    throw RunError("DeviceDem::upload: " + std::to_string(rows.rows()) + " spring rows for " +
+                   std::to_string(p.size()) + " particles");
+  m.uploaded_rows = rows;
+  m.have_uploaded_rows = true;
+  const std::size_t nw = m.n_walls;
+  if (nw == 0) return;
+  if (walls.size() != p.size() * nw)
+    throw RunError("DeviceDem::upload: wall springs for " + std::to_string(walls.size()) +
+                   " contacts, expected " + std::to_string(p.size() * nw));
+  // In upload order: the first rebuild permutes them with the particles.
+  std::vector<Vec3> wt(walls.size()), wr(m.sp.rolling_history ? walls.size() : 0);
+  std::vector<std::uint32_t> touch(std::max<std::size_t>(p.size(), 1), 0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t w = 0; w < nw; ++w) {
+      const dem::ContactHistory& h = walls[i * nw + w];
+      if (dem::at_rest(h)) continue;
+      wt[i * nw + w] = h.tangential;
+      if (m.sp.rolling_history) wr[i * nw + w] = h.rolling;
+      touch[i] |= 1u << w;
+    }
+  m.wall_hist_t.upload(wt);
+  if (m.sp.rolling_history) m.wall_hist_r.upload(wr);
+  m.wall_touch.upload(touch);
+}
+
+void DeviceDem::set_walls(const std::vector<dem::Wall>& walls) {
+  Impl& m = *impl_;
+  if (walls.size() != static_cast<std::size_t>(m.n_walls))
+    throw RunError("DeviceDem::set_walls: the wall count changed");
+  PSTAC_CUDA_CHECK(cudaStreamSynchronize(m.stream));
+  m.walls.upload(walls);
 }
 
 void DeviceDem::add_mesh(const mesh::MeshView& reference, const mesh::MeshView& current,

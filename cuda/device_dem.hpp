@@ -68,6 +68,13 @@ public:
 
   // Replaces the device state by `p` (forces are recomputed; contact histories start at zero).
   void upload(const dem::ParticleStore& p);
+  // The same with the particles' springs as download_histories() gives them (row i and
+  // walls i*nw.. belong to p's particle i; dem::Solver::owned_histories). Pair springs go
+  // into the first list build; mesh springs start at zero.
+  void upload(const dem::ParticleStore& p, const dem::ContactRows& rows,
+              const std::vector<dem::ContactHistory>& walls);
+  // Replaces the walls (same count; e.g. where the host moved them).
+  void set_walls(const std::vector<dem::Wall>& walls);
   // Advances `steps` steps on the device. Throws RunError on a non-finite velocity and
   // InputError when two materials without a [contact] pair touch, as the CPU solver does.
   void run(long steps);

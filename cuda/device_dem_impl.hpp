@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/error.hpp"
+#include "dem/contact_rows.hpp"
 #include "cuda_check.hpp"
 #include "device_buffer.hpp"
 #include "device_dem.hpp"
@@ -119,6 +120,9 @@ struct DeviceDem::Impl {
 
   detail::ListBuffers list, list_old;
   bool have_list = false;
+  // Pair springs of an upload, for the first list build (rows in upload order).
+  dem::ContactRows uploaded_rows;
+  bool have_uploaded_rows = false;
 
   int n_walls = 0;
   DeviceBuffer<dem::Wall> walls;
@@ -237,6 +241,8 @@ struct DeviceDem::Impl {
   }
 
   void rebuild(); // cell sort, Verlet list, history remap (device_dem.cu)
+  // The uploaded rows' springs into the entries of the first list (device_dem.cu).
+  void restore_uploaded_springs();
 
   void reset_exceeded() {
     // 0x7f in every byte is a large positive int: "no step exceeded skin/2".

@@ -16,6 +16,13 @@ bool Solver::inserting() const {
   return false;
 }
 
+bool Solver::inserts_next_step() const {
+  const double t = time + settings_.dt; // as advance_clock() computes it
+  for (const Inserter& ins : inserters_)
+    if (ins.due(t)) return true;
+  return false;
+}
+
 void Solver::compute_forces() {
   for (const std::int32_t i : owned_) {
     particles.f[i] = {};

@@ -105,6 +105,8 @@ public:
   // Indices of the particles this rank owns (0 .. owned-1), for output and probes.
   const std::vector<std::int32_t>& owned_indices() const { return owned_; }
   bool inserting() const;
+  // Whether the next step() inserts particles (an inserter is due at time + dt).
+  bool inserts_next_step() const;
   const std::vector<Inserter>& inserters() const { return inserters_; }
   const BalanceStats& balance() const { return balance_; }
   const parallel::BlockGrid& blocks() const { return blocks_; }
@@ -119,6 +121,9 @@ public:
   const NeighborList& neighbor_list() const { return list_; }
   const std::vector<ContactHistory>& pair_history() const { return pair_history_; }
   const std::vector<ContactHistory>& wall_history() const { return wall_history_; }
+  // The owned particles' pair springs as rows (in owned_indices() order, the order of
+  // dem::owned_particles) and their wall springs (owned-major), as adopt_particles takes them.
+  void owned_histories(ContactRows& rows, std::vector<ContactHistory>& walls) const;
   // Restart: replaces the particles of this rank (all owned) with their saved histories.
   void restore(ParticleStore owned, std::vector<ContactHistory> wall_history, ContactRows rows,
                double t, long step_count, std::int64_t next_gid, long lost);

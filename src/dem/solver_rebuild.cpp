@@ -108,6 +108,20 @@ void Solver::save_rows(std::size_t i, std::vector<std::int64_t>& partners,
   }
 }
 
+void Solver::owned_histories(ContactRows& rows, std::vector<ContactHistory>& walls) const {
+  rows.clear();
+  std::vector<std::int64_t> partners;
+  std::vector<ContactHistory> row;
+  for (const std::int32_t i : owned_) {
+    save_rows(i, partners, row);
+    for (std::size_t k = 0; k < partners.size(); ++k) rows.add(partners[k], row[k]);
+    rows.end_row();
+  }
+  const std::size_t n = owned_.size() * walls_.size();
+  walls.assign(wall_history_.begin(), wall_history_.begin() + std::min(n, wall_history_.size()));
+  walls.resize(n);
+}
+
 void Solver::rebuild() {
   const std::size_t nw = walls_.size();
   // The owned particles: slots [0, owned) and any appended since the last rebuild (inserted,

@@ -40,25 +40,26 @@ public:
   }
 
   void step(long n) override {
-    // The times of this stretch, summed step by step as dem::Solver::step() does.
-    const double dt = solver_.settings().dt;
-    times_.assign(1, solver_.time);
-    for (long k = 1; k <= n; ++k) times_.push_back(times_.back() + dt);
-    posed_ = -1;
-    dev_.run(n);
-    solver_.time = times_[n];
-    solver_.steps += n;
-    solver_.walls() = dev_.walls();
-    if (!bodies_.empty()) {
-      // The bodies where the CPU would leave them, with the load of the last step.
-      if (posed_ != n)
-        for (mesh::MeshBody* b : bodies_) b->advance(times_[n], dt);
-      const std::vector<cuda::MeshLoad> loads = dev_.mesh_loads();
-      for (std::size_t m = 0; m < bodies_.size(); ++m)
-        bodies_[m]->set_step_load(loads[m].force, loads[m].torque,
-                                  static_cast<std::size_t>(loads[m].contacts));
+    // A step that inserts (a pour's batch) runs on the host solver: the state goes there
+    // and comes back with the new particles and every pair and wall spring.
+    long done = 0;
+    while (done < n) {
+      const long k = steps_before_insertion(n - done);
+      if (k > 0) run_on_device(k);
+      done += k;
+      if (done == n) break;
+      hand_back(solver_);
+      solver_.step();
+      dem::ContactRows rows;
+      std::vector<dem::ContactHistory> walls;
+      solver_.owned_histories(rows, walls);
+      dev_.set_walls(solver_.walls());
+      dev_.upload(dem::owned_particles(solver_), rows, walls);
+      lost_before_ = solver_.lost();
+      ++done;
+      ++host_steps_;
+      fresh_ = false;
     }
-    fresh_ = false;
   }
   const dem::ParticleStore& particles() override {
     if (!fresh_) dev_.download(state_);
@@ -85,17 +86,57 @@ public:
     return v;
   }
   std::vector<Vec3> wall_forces() override { return dev_.wall_forces(); }
-  long lost() const override { return dev_.stats().lost; }
+  // Lost before the last upload (counted by the host) plus lost on the device since.
+  long lost() const override { return lost_before_ + dev_.stats().lost - lost_at_upload_; }
   long neighbor_builds() const override { return dev_.stats().builds; }
   std::string device() const override { return cuda::device_description(device_); }
   void hand_back(dem::Solver& solver) override {
     dem::ContactRows rows;
     std::vector<dem::ContactHistory> walls;
     dev_.download_histories(rows, walls); // in the order of particles()
-    solver.adopt_particles(particles(), std::move(walls), std::move(rows), lost());
+    const long lost_now = lost();
+    solver.adopt_particles(particles(), std::move(walls), std::move(rows), lost_now);
+    lost_before_ = lost_now;
+    lost_at_upload_ = dev_.stats().lost;
   }
+  long host_steps() const override { return host_steps_; }
 
 private:
+  // Steps (at most `limit`) before the first one that inserts particles.
+  long steps_before_insertion(long limit) const {
+    if (!solver_.inserting()) return limit;
+    const double dt = solver_.settings().dt;
+    double t = solver_.time;
+    for (long k = 0; k < limit; ++k) {
+      t += dt; // as advance_clock()
+      for (const dem::Inserter& ins : solver_.inserters())
+        if (ins.due(t)) return k;
+    }
+    return limit;
+  }
+
+  void run_on_device(long n) {
+    // The times of this stretch, summed step by step as dem::Solver::step() does.
+    const double dt = solver_.settings().dt;
+    times_.assign(1, solver_.time);
+    for (long k = 1; k <= n; ++k) times_.push_back(times_.back() + dt);
+    posed_ = -1;
+    dev_.run(n);
+    solver_.time = times_[n];
+    solver_.steps += n;
+    solver_.walls() = dev_.walls();
+    if (!bodies_.empty()) {
+      // The bodies where the CPU would leave them, with the load of the last step.
+      if (posed_ != n)
+        for (mesh::MeshBody* b : bodies_) b->advance(times_[n], dt);
+      const std::vector<cuda::MeshLoad> loads = dev_.mesh_loads();
+      for (std::size_t m = 0; m < bodies_.size(); ++m)
+        bodies_[m]->set_step_load(loads[m].force, loads[m].torque,
+                                  static_cast<std::size_t>(loads[m].contacts));
+    }
+    fresh_ = false;
+  }
+
   // Every mesh after k steps of the current stretch (MeshBody::advance(): the CPU's pose,
   // surface velocity, torque point and point tolerance at that time).
   void mesh_states(long k, cuda::MeshStepState* out) {
@@ -123,6 +164,8 @@ private:
   long posed_ = -1;                     // k the bodies were last advanced to
   dem::ParticleStore state_;
   bool fresh_ = false;
+  long lost_before_ = 0, lost_at_upload_ = 0;
+  long host_steps_ = 0; // insertion steps the host ran
 };
 
 // A rank's subdomain on its GPU; every query is collective, as the CPU solver's are.
@@ -164,6 +207,7 @@ public:
   }
   long lost() const override { return solver_.lost(); }
   long neighbor_builds() const override { return solver_.neighbor_builds(); }
+  long host_steps() const override { return run_.host_rebuilds(); }
   std::string device() const override { return cuda::device_description(device_); }
   void hand_back(dem::Solver& solver) override {
     (void)solver; // it is the solver this run steps: the state only has to come down
@@ -216,8 +260,21 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
   if (why.empty() && (nranks > 1 || decomposed_asked) && !solver.contributors().empty())
     why = "meshes on several ranks are not on the device yet (the decomposed GPU path has no "
           "mesh contacts)";
-  if (why.empty() && solver.inserting())
-    why = "insertion after the start (pour) is not on the device yet";
+  // A pour's batches are inserted on the host and the state goes back up with its pair and
+  // wall springs; mesh springs (single rank) are not carried across yet.
+  if (why.empty() && solver.inserting() && !solver.contributors().empty()) {
+    const dem::MaterialTable& mt = solver.materials();
+    for (const auto& c : solver.contributors()) {
+      const int mm = dynamic_cast<const mesh::MeshBody*>(c.get())->material();
+      for (int k = 0; k < mt.count(); ++k) {
+        const dem::PairParams& pp = mt.pairs[k * mt.count() + mm];
+        if (pp.tangential == dem::TangentialLaw::History ||
+            pp.rolling == dem::RollingLaw::ElasticPlastic)
+          why = "a pour with tangential history on a mesh (mesh springs are not carried across "
+                "the host's insertion steps yet)";
+      }
+    }
+  }
   if (!why.empty()) {
     if (asked) throw InputError("[simulation] backend = cuda: " + why);
     int rank = 0;

@@ -28,6 +28,8 @@ public:
   virtual long lost() const = 0;
   virtual long neighbor_builds() const = 0;
   virtual std::string device() const = 0;
+  // Steps the host solver ran itself (insertion steps, host rebuilds of a decomposed run).
+  virtual long host_steps() const = 0;
   // Gives the run's state back to the solver (for post-processing and the checkpoint).
   // Default: the particles without contact history (Solver::adopt_particles).
   virtual void hand_back(dem::Solver& solver) { solver.adopt_particles(particles(), lost()); }
@@ -37,8 +39,9 @@ public:
 // solver's current particles on the GPU (local rank modulo visible devices) when it resolves
 // to cuda, nullptr for the CPU path. backend = cuda throws InputError when no GPU is visible,
 // the build has no CUDA, or the run needs what the device path lacks (force-controlled mesh
-// motions, more than 8 meshes, insertion after the start); auto then runs on the CPU and says
-// why (rank 0, when `verbose`). Meshes with prescribed motions run on the device: the stepper
+// motions, more than 8 meshes, mesh springs across a pour's insertions); auto then runs on the
+// CPU and says why (rank 0, when `verbose`). A step that inserts particles (a pour's batch)
+// runs on the host solver, the state going down and back up with its springs. Meshes with prescribed motions run on the device: the stepper
 // evaluates their motions on the host, and after every step(n) each MeshBody reports the
 // force and torque of the last step (local_force(), then force() after reduce()), as on the
 // CPU. On more than one rank each rank steps its subdomain on its GPU

@@ -212,6 +212,8 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   summary.set("neighbor_list_builds",
               device ? device->neighbor_builds() : solver.neighbor_builds());
   summary.set("particle_steps_per_second", res.particle_steps_per_second);
+  // GPU runs: steps the host solver finished itself (pour batches, decomposed rebuilds).
+  if (device) summary.set("device.host_steps", device->host_steps());
   int nranks = 1;
   MPI_Comm_size(ctx.comm, &nranks);
   summary.set("ranks", nranks);

@@ -30,7 +30,12 @@ target_link_libraries(test_device_mesh PRIVATE pstac_cuda pstac_scenarios pstac_
 target_include_directories(test_device_mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME gpu/cpu_gpu_mesh_agreement COMMAND test_device_mesh)
 
+add_executable(test_device_pour test_device_pour.cpp)
+target_link_libraries(test_device_pour PRIVATE pstac_cuda pstac_scenarios pstac_options)
+target_include_directories(test_device_pour PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME gpu/cpu_gpu_pour_agreement COMMAND test_device_pour)
+
 set_tests_properties(gpu/contact_force_agreement gpu/neighbor_list_brute_force
                      gpu/halo_pack_unpack gpu/cpu_gpu_agreement gpu/decomposed_1_ranks
-                     gpu/decomposed_2_ranks gpu/cpu_gpu_mesh_agreement
+                     gpu/decomposed_2_ranks gpu/cpu_gpu_mesh_agreement gpu/cpu_gpu_pour_agreement
                      PROPERTIES LABELS "gpu;unit" SKIP_RETURN_CODE 77)
