@@ -36,7 +36,7 @@ public:
     }
     if (!bodies_.empty())
       dev_.set_mesh_states([this](long k, cuda::MeshStepState* out) { mesh_states(k, out); });
-    dev_.upload(dem::owned_particles(solver)); // not the ghosts (periodic images)
+    upload_from_solver(); // springs too (a restart's)
   }
 
   void step(long n) override {
@@ -50,11 +50,8 @@ public:
       if (done == n) break;
       hand_back(solver_);
       solver_.step();
-      dem::ContactRows rows;
-      std::vector<dem::ContactHistory> walls;
-      solver_.owned_histories(rows, walls);
       dev_.set_walls(solver_.walls());
-      dev_.upload(dem::owned_particles(solver_), rows, walls);
+      upload_from_solver();
       lost_before_ = solver_.lost();
       ++done;
       ++host_steps_;
@@ -102,6 +99,14 @@ public:
   long host_steps() const override { return host_steps_; }
 
 private:
+  // The solver's owned particles (not the ghosts: periodic images) with their springs.
+  void upload_from_solver() {
+    dem::ContactRows rows;
+    std::vector<dem::ContactHistory> walls;
+    solver_.owned_histories(rows, walls);
+    dev_.upload(dem::owned_particles(solver_), rows, walls);
+  }
+
   // Steps (at most `limit`) before the first one that inserts particles.
   long steps_before_insertion(long limit) const {
     if (!solver_.inserting()) return limit;
