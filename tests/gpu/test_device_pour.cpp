@@ -69,7 +69,8 @@ PourCase pour_case() {
 std::unique_ptr<dem::Solver> make_solver(const PourCase& c, const dem::ParticleStore& bed) {
   auto s = std::make_unique<dem::Solver>(MPI_COMM_SELF, c.domain, c.materials, c.walls,
                                          c.settings);
-  s->adopt_particles(bed, 0);
+  // The bed's gids are 0 .. n-1: the pour's ids follow them.
+  s->restore(bed, {}, {}, 0.0, 0, static_cast<std::int64_t>(bed.size()), 0);
   s->add_inserter(c.pour);
   s->insert_due();
   return s;
