@@ -284,7 +284,10 @@ void DeviceDem::Impl::run(long steps) {
     move_meshes(0, false);
     rebuild();
     reset_exceeded();
-    forces(0, false, steps == 0);
+    // Forces handed over with the state are kept; the walls' and meshes' loads of that step
+    // are then the host's.
+    if (!uploaded_forces) forces(0, false, steps == 0);
+    uploaded_forces = false;
     read_flags();
     forces_valid = true;
   }
@@ -421,12 +424,14 @@ void DeviceDem::upload(const dem::ParticleStore& p) {
   m.kick_pending = false;
   m.uploaded_rows.clear();
   m.have_uploaded_rows = false;
+  m.uploaded_forces = false;
 }
 
 void DeviceDem::upload(const dem::ParticleStore& p, const dem::ContactRows& rows,
-                       const std::vector<dem::ContactHistory>& walls) {
+                       const std::vector<dem::ContactHistory>& walls, bool forces_current) {
   upload(p);
   Impl& m = *impl_;
+  m.uploaded_forces = forces_current;
   if (!m.sp.history) return; // no law reads springs
   if (rows.rows() != p.size())
     throw RunError("DeviceDem::upload: " + std::to_string(rows.rows()) + " spring rows for " +

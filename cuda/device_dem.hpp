@@ -70,9 +70,11 @@ public:
   void upload(const dem::ParticleStore& p);
   // The same with the particles' springs as download_histories() gives them (row i and
   // walls i*nw.. belong to p's particle i; dem::Solver::owned_histories). Pair springs go
-  // into the first list build; mesh springs start at zero.
+  // into the first list build; mesh springs start at zero. With `forces_current`, p.f and
+  // p.t are this step's forces and the springs have been advanced by them: the device does
+  // not evaluate them again (that would advance the springs twice).
   void upload(const dem::ParticleStore& p, const dem::ContactRows& rows,
-              const std::vector<dem::ContactHistory>& walls);
+              const std::vector<dem::ContactHistory>& walls, bool forces_current);
   // Replaces the walls (same count; e.g. where the host moved them).
   void set_walls(const std::vector<dem::Wall>& walls);
   // Advances `steps` steps on the device. Throws RunError on a non-finite velocity and

@@ -123,6 +123,7 @@ struct DeviceDem::Impl {
   // Pair springs of an upload, for the first list build (rows in upload order).
   dem::ContactRows uploaded_rows;
   bool have_uploaded_rows = false;
+  bool uploaded_forces = false; // the upload's f and t are its step's (not evaluated again)
 
   int n_walls = 0;
   DeviceBuffer<dem::Wall> walls;

@@ -105,6 +105,8 @@ public:
   // Indices of the particles this rank owns (0 .. owned-1), for output and probes.
   const std::vector<std::int32_t>& owned_indices() const { return owned_; }
   bool inserting() const;
+  // Whether the particles' forces (and the springs they advanced) are this step's already.
+  bool forces_valid() const { return forces_valid_; }
   // Whether the next step() inserts particles (an inserter is due at time + dt).
   bool inserts_next_step() const;
   const std::vector<Inserter>& inserters() const { return inserters_; }

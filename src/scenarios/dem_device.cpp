@@ -104,7 +104,7 @@ private:
     dem::ContactRows rows;
     std::vector<dem::ContactHistory> walls;
     solver_.owned_histories(rows, walls);
-    dev_.upload(dem::owned_particles(solver_), rows, walls);
+    dev_.upload(dem::owned_particles(solver_), rows, walls, solver_.forces_valid());
   }
 
   // Steps (at most `limit`) before the first one that inserts particles.

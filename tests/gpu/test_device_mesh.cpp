@@ -121,7 +121,9 @@ bool run_case(const Case& c) {
   for (Vec3& x : perturbed.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
   auto ref = make_solver(c, perturbed);
   auto gsolver = make_solver(c, c.particles);
-  gsolver->adopt_particles(c.particles, 0); // owned set, as run_dem has before select_backend
+  // The first forces on the host, as a run's first step would compute them (and the owned
+  // set, as run_dem has it before select_backend): the stepper keeps them.
+  gsolver->prepare_forces();
   std::unique_ptr<scenarios::DeviceStepper> gpu =
       scenarios::select_backend("cuda", *gsolver, MPI_COMM_SELF, false);
   const auto bc = bodies(*cpu), br = bodies(*ref), bg = bodies(*gsolver);
