@@ -56,6 +56,7 @@ public:
       ++done;
       ++host_steps_;
       fresh_ = false;
+      last_on_host_ = true;
     }
   }
   const dem::ParticleStore& particles() override {
@@ -82,15 +83,23 @@ public:
     for (const Vec3& u : particles().v) v = std::max(v, norm(u));
     return v;
   }
-  std::vector<Vec3> wall_forces() override { return dev_.wall_forces(); }
+  // After a host step the device has not evaluated forces yet: the loads are the solver's.
+  std::vector<Vec3> wall_forces() override {
+    return last_on_host_ ? solver_.wall_forces() : dev_.wall_forces();
+  }
   // Lost before the last upload (counted by the host) plus lost on the device since.
   long lost() const override { return lost_before_ + dev_.stats().lost - lost_at_upload_; }
   long neighbor_builds() const override { return dev_.stats().builds; }
   std::string device() const override { return cuda::device_description(device_); }
   void hand_back(dem::Solver& solver) override {
+    // After a host step the solver holds this very state (the device has not stepped since).
+    if (last_on_host_ && &solver == &solver_) return;
     dem::ContactRows rows;
     std::vector<dem::ContactHistory> walls;
-    dev_.download_histories(rows, walls); // in the order of particles()
+    if (last_on_host_)
+      solver_.owned_histories(rows, walls); // in the order of particles(): the upload's
+    else
+      dev_.download_histories(rows, walls); // in the order of particles()
     const long lost_now = lost();
     solver.adopt_particles(particles(), std::move(walls), std::move(rows), lost_now);
     lost_before_ = lost_now;
@@ -130,6 +139,7 @@ private:
     solver_.time = times_[n];
     solver_.steps += n;
     solver_.walls() = dev_.walls();
+    last_on_host_ = false;
     if (!bodies_.empty()) {
       // The bodies where the CPU would leave them, with the load of the last step.
       if (posed_ != n)
@@ -170,7 +180,8 @@ private:
   dem::ParticleStore state_;
   bool fresh_ = false;
   long lost_before_ = 0, lost_at_upload_ = 0;
-  long host_steps_ = 0; // insertion steps the host ran
+  long host_steps_ = 0;       // insertion steps the host ran
+  bool last_on_host_ = false; // the last step ran on the host (the device not stepped since)
 };
 
 // A rank's subdomain on its GPU; every query is collective, as the CPU solver's are.
