@@ -132,7 +132,7 @@ void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned
   // The vectors above are pageable and go out of scope: finish the copies now.
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
   m.have_list = true;
-  m.forces_valid = true; // the host computed this step's forces
+  m.forces_valid = true;  // the host computed this step's forces
   m.kick_pending = false; // and kicked
 }
 

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "core/error.hpp"
-#include "dem/contact_rows.hpp"
 #include "cuda_check.hpp"
+#include "dem/contact_rows.hpp"
 #include "device_buffer.hpp"
 #include "device_dem.hpp"
 #include "kernels.hpp"

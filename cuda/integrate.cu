@@ -73,8 +73,7 @@ __global__ void move_walls_kernel(WallView wv, double dt, DeviceFlags* flags, in
 void launch_kick_drift(const ParticleView& p, const StepParams& sp, const Vec3* x_build,
                        DeviceFlags* flags, int step, bool check, bool pending, cudaStream_t s) {
   if (p.n == 0) return;
-  kick_drift_kernel<<<blocks_for(p.n), kBlock, 0, s>>>(p, sp, x_build, flags, step, check,
-                                                       pending);
+  kick_drift_kernel<<<blocks_for(p.n), kBlock, 0, s>>>(p, sp, x_build, flags, step, check, pending);
   PSTAC_CUDA_CHECK(cudaGetLastError());
 }
 

@@ -38,9 +38,9 @@ void launch_move_walls(const WallView& wv, const StepParams& sp, DeviceFlags* fl
 constexpr int kMaxPairs = 64;
 void set_pair_table(const dem::PairParams* pairs, int count);
 // Forces and torques of step `step` (pairs from the full list, then walls); the second half
-// kick is left to the next launch_kick_drift or launch_finish_kick. Skipped when a particle exceeded skin/2 at this step or an
-// earlier one (the host rebuilds and evaluates again). When `wall_out`, writes each
-// particle's force on each wall to wv.force_out.
+// kick is left to the next launch_kick_drift or launch_finish_kick. Skipped when a particle
+// exceeded skin/2 at this step or an earlier one (the host rebuilds and evaluates again). When
+// `wall_out`, writes each particle's force on each wall to wv.force_out.
 void launch_forces(const ParticleView& p, const NeighborView& nl, const WallView& wv,
                    const StepParams& sp, DeviceFlags* flags, int step, bool wall_out,
                    cudaStream_t s);

@@ -176,8 +176,7 @@ void launch_forces(const ParticleView& p, const NeighborView& nl, const WallView
   else if (sp.history)
     forces_kernel<true, Laws::Any><<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
   else
-    forces_kernel<false, Laws::Any>
-        <<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
+    forces_kernel<false, Laws::Any><<<g, kBlock, 0, s>>>(p, nl, wv, sp, flags, step, wall_out);
   PSTAC_CUDA_CHECK(cudaGetLastError());
 }
 

@@ -41,11 +41,11 @@ public:
 // the build has no CUDA, or the run needs what the device path lacks (force-controlled mesh
 // motions, more than 8 meshes, mesh springs across a pour's insertions); auto then runs on the
 // CPU and says why (rank 0, when `verbose`). A step that inserts particles (a pour's batch)
-// runs on the host solver, the state going down and back up with its springs. Meshes with prescribed motions run on the device: the stepper
-// evaluates their motions on the host, and after every step(n) each MeshBody reports the
-// force and torque of the last step (local_force(), then force() after reduce()), as on the
-// CPU. On more than one rank each rank steps its subdomain on its GPU
-// (cuda::DecomposedDeviceRun), the host solver keeping the decomposition (no meshes there
+// runs on the host solver, the state going down and back up with its springs. Meshes with
+// prescribed motions run on the device: the stepper evaluates their motions on the host, and after
+// every step(n) each MeshBody reports the force and torque of the last step (local_force(), then
+// force() after reduce()), as on the CPU. On more than one rank each rank steps its subdomain on
+// its GPU (cuda::DecomposedDeviceRun), the host solver keeping the decomposition (no meshes there
 // yet); `[simulation] backend = cuda-decomposed` takes that path on one rank too.
 std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::Solver& solver,
                                               MPI_Comm comm, bool verbose);

@@ -58,7 +58,8 @@ void add_dem_schema(config::Schema& schema) {
       key("seed", Type::Integer, Dim::None, "1", "Seed of every random number stream.", 0, 1e18),
       choice("backend", {"auto", "cpu", "cuda", "cuda-decomposed"}, "auto",
              "Where the particles are stepped. auto: on a GPU when one is visible and the run "
-             "allows it (no force-controlled mesh motion, no insertion after the start), else "
+             "allows it (no force-controlled mesh motion, no pour onto a mesh with tangential "
+             "history; a pour's insertion steps run on the host), else "
              "on the CPU; cuda: on a GPU or an error saying why not (one GPU per rank: local "
              "rank modulo the visible devices; on several ranks each steps its subdomain, "
              "rebuilds on the host); cuda-decomposed: that multi-rank path on one rank too; "

@@ -67,8 +67,7 @@ PourCase pour_case() {
 }
 
 std::unique_ptr<dem::Solver> make_solver(const PourCase& c, const dem::ParticleStore& bed) {
-  auto s = std::make_unique<dem::Solver>(MPI_COMM_SELF, c.domain, c.materials, c.walls,
-                                         c.settings);
+  auto s = std::make_unique<dem::Solver>(MPI_COMM_SELF, c.domain, c.materials, c.walls, c.settings);
   // The bed's gids are 0 .. n-1: the pour's ids follow them.
   s->restore(bed, {}, {}, 0.0, 0, static_cast<std::int64_t>(bed.size()), 0);
   s->add_inserter(c.pour);
@@ -119,13 +118,12 @@ bool run(const char* backend) {
                 "|dv|/vmax = %.3e (%.3e), floor force %.3e (%.3e), springs %.3e (%.3e); "
                 "particles %zu/%zu, host steps %ld%s\n",
                 !pass ? "FAIL" : (linear ? "PASS" : "INFO"), backend, s * seg_steps, dg.x, dr.x,
-                dg.v, dr.v, fg, fr, sg, sr, gpu->particles().size(), mine.size(),
-                gpu->host_steps(),
+                dg.v, dr.v, fg, fr, sg, sr, gpu->particles().size(), mine.size(), gpu->host_steps(),
                 linear ? "" : " [not compared: round-off has grown to the motion's size]");
   }
   if (compared < 2) {
-    std::printf("FAIL  pour, backend %s: only %d checkpoints before round-off saturates\n",
-                backend, compared);
+    std::printf("FAIL  pour, backend %s: only %d checkpoints before round-off saturates\n", backend,
+                compared);
     ok = false;
   }
   return ok;
