@@ -89,6 +89,27 @@ void DeviceDem::Impl::size_mesh_particles() {
   loads_valid = false;
 }
 
+void DeviceDem::Impl::put_wall_springs(const std::vector<dem::ContactHistory>& springs,
+                                       std::size_t count) {
+  const std::size_t nw = n_walls;
+  std::vector<Vec3> wt(std::max<std::size_t>(count * nw, 1)),
+      wr(sp.rolling_history ? wt.size() : 0);
+  std::vector<std::uint32_t> touch(std::max<std::size_t>(count, 1), 0);
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t w = 0; w < nw; ++w) {
+      const dem::ContactHistory& h = springs[i * nw + w];
+      if (dem::at_rest(h)) continue;
+      wt[i * nw + w] = h.tangential;
+      if (sp.rolling_history) wr[i * nw + w] = h.rolling;
+      touch[i] |= 1u << w;
+    }
+  wall_hist_t.upload(wt);
+  if (sp.rolling_history) wall_hist_r.upload(wr);
+  wall_touch.upload(touch);
+  // Copies on the legacy stream, which the kernels' stream does not wait for.
+  PSTAC_CUDA_CHECK(cudaDeviceSynchronize());
+}
+
 void DeviceDem::Impl::restore_uploaded_springs() {
   // On the host: this happens once per upload, and rows are short.
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(stream));
@@ -443,20 +464,7 @@ void DeviceDem::upload(const dem::ParticleStore& p, const dem::ContactRows& rows
   if (walls.size() != p.size() * nw)
     throw RunError("DeviceDem::upload: wall springs for " + std::to_string(walls.size()) +
                    " contacts, expected " + std::to_string(p.size() * nw));
-  // In upload order: the first rebuild permutes them with the particles.
-  std::vector<Vec3> wt(walls.size()), wr(m.sp.rolling_history ? walls.size() : 0);
-  std::vector<std::uint32_t> touch(std::max<std::size_t>(p.size(), 1), 0);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t w = 0; w < nw; ++w) {
-      const dem::ContactHistory& h = walls[i * nw + w];
-      if (dem::at_rest(h)) continue;
-      wt[i * nw + w] = h.tangential;
-      if (m.sp.rolling_history) wr[i * nw + w] = h.rolling;
-      touch[i] |= 1u << w;
-    }
-  m.wall_hist_t.upload(wt);
-  if (m.sp.rolling_history) m.wall_hist_r.upload(wr);
-  m.wall_touch.upload(touch);
+  m.put_wall_springs(walls, p.size()); // in upload order: the first rebuild permutes them
 }
 
 void DeviceDem::set_walls(const std::vector<dem::Wall>& walls) {

@@ -112,23 +112,7 @@ void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned
   m.stats.neighbor_entries = static_cast<long>(list.entry_count());
   m.stats.neighbor_capacity = cap;
 
-  const std::size_t nw = walls.size();
-  if (m.sp.history && nw > 0) {
-    std::vector<Vec3> wt(std::max<std::size_t>(owned * nw, 1)), wr;
-    if (m.sp.rolling_history) wr.assign(wt.size(), Vec3{});
-    std::vector<std::uint32_t> wtouch(std::max<std::size_t>(owned, 1), 0);
-    for (std::size_t i = 0; i < owned; ++i)
-      for (std::size_t w = 0; w < nw; ++w) {
-        const dem::ContactHistory& h = wall_history[i * nw + w];
-        if (dem::at_rest(h)) continue;
-        wt[i * nw + w] = h.tangential;
-        if (m.sp.rolling_history) wr[i * nw + w] = h.rolling;
-        wtouch[i] |= 1u << w;
-      }
-    upload_all(m.wall_hist_t, wt, s);
-    if (m.sp.rolling_history) upload_all(m.wall_hist_r, wr, s);
-    upload_all(m.wall_touch, wtouch, s);
-  }
+  if (m.sp.history && !walls.empty()) m.put_wall_springs(wall_history, owned);
   // The vectors above are pageable and go out of scope: finish the copies now.
   PSTAC_CUDA_CHECK(cudaStreamSynchronize(s));
   m.have_list = true;

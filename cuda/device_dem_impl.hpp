@@ -244,6 +244,9 @@ struct DeviceDem::Impl {
   void rebuild(); // cell sort, Verlet list, history remap (device_dem.cu)
   // The uploaded rows' springs into the entries of the first list (device_dem.cu).
   void restore_uploaded_springs();
+  // Wall springs of `count` particles (particle-major, as the solver keeps them) onto the
+  // device with their touch masks (device_dem.cu).
+  void put_wall_springs(const std::vector<dem::ContactHistory>& springs, std::size_t count);
 
   void reset_exceeded() {
     // 0x7f in every byte is a large positive int: "no step exceeded skin/2".

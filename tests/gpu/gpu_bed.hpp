@@ -77,6 +77,27 @@ inline bool device_or_skip() {
   return true;
 }
 
+// main() of a single-process GPU test: MPI up, exit 77 (skipped) without a device, else the
+// exit code of `body()` (true: pass).
+template <class Body> int gpu_test_main(int argc, char** argv, Body&& body) {
+  MPI_Init(&argc, &argv);
+  if (!device_or_skip()) {
+    MPI_Finalize();
+    return 77;
+  }
+  const bool ok = body();
+  MPI_Finalize();
+  return ok ? 0 : 1;
+}
+
+// A CPU-GPU comparison must have judged at least two checkpoints before round-off grew to
+// the motion's size (see test_device_agreement.cpp).
+inline bool enough_checkpoints(const char* what, int compared) {
+  if (compared >= 2) return true;
+  std::printf("FAIL  %s: only %d checkpoints before round-off saturates\n", what, compared);
+  return false;
+}
+
 // A deterministic case for CPU-GPU comparisons.
 struct Case {
   const char* name;

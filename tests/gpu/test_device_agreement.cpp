@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <mpi.h>
 #include <random>
+#include <string>
 
 using namespace pstac;
 
@@ -98,26 +99,16 @@ bool run_case(const Case& c, double d) {
                 linear ? "" : " [not compared: round-off has grown to the motion's size]", g.size(),
                 mine.size(), gpu.stats().builds, cpu.neighbor_builds());
   }
-  if (compared < 2) {
-    std::printf("FAIL  cpu-vs-gpu %s: only %d checkpoints before round-off saturates\n", c.name,
-                compared);
-    ok = false;
-  }
-  return ok;
+  const std::string what = std::string("cpu-vs-gpu ") + c.name;
+  return gputest::enough_checkpoints(what.c_str(), compared) && ok;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  if (!gputest::device_or_skip()) {
-    MPI_Finalize();
-    return 77;
-  }
-  const double d = 2e-3;
-  bool ok = true;
-  ok = run_case(gputest::slider_periodic_case(d), d) && ok;
-  ok = run_case(gputest::history_cylinder_case(d), d) && ok;
-  MPI_Finalize();
-  return ok ? 0 : 1;
+  return gputest::gpu_test_main(argc, argv, [] {
+    const double d = 2e-3;
+    const bool slider = run_case(gputest::slider_periodic_case(d), d);
+    return run_case(gputest::history_cylinder_case(d), d) && slider;
+  });
 }

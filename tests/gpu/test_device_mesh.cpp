@@ -36,6 +36,7 @@
 #include <memory>
 #include <mpi.h>
 #include <random>
+#include <string>
 
 using namespace pstac;
 
@@ -162,12 +163,8 @@ bool run_case(const Case& c) {
     std::printf("%s  cpu-vs-gpu meshes %s, %d steps%s\n", verdict, c.name, s * seg_steps,
                 linear ? "" : " [not compared: round-off has grown to the motion's size]");
   }
-  if (compared < 2) {
-    std::printf("FAIL  cpu-vs-gpu meshes %s: only %d checkpoints before round-off saturates\n",
-                c.name, compared);
-    ok = false;
-  }
-  return ok;
+  const std::string what = std::string("cpu-vs-gpu meshes ") + c.name;
+  return gputest::enough_checkpoints(what.c_str(), compared) && ok;
 }
 
 Case paddle_case() {
@@ -258,22 +255,12 @@ Case blade_case() {
 } // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  if (!gputest::device_or_skip()) {
-    MPI_Finalize();
-    return 77;
-  }
-  bool ok = true;
-  {
-    const Case c = paddle_case();
-    std::printf("%s: %zu particles\n", c.name, c.particles.size());
-    ok = run_case(c) && ok;
-  }
-  {
-    const Case c = blade_case();
-    std::printf("%s: %zu particles\n", c.name, c.particles.size());
-    ok = run_case(c) && ok;
-  }
-  MPI_Finalize();
-  return ok ? 0 : 1;
+  return gputest::gpu_test_main(argc, argv, [] {
+    bool ok = true;
+    for (const Case& c : {paddle_case(), blade_case()}) {
+      std::printf("%s: %zu particles\n", c.name, c.particles.size());
+      ok = run_case(c) && ok;
+    }
+    return ok;
+  });
 }

@@ -21,6 +21,7 @@
 #include <memory>
 #include <mpi.h>
 #include <random>
+#include <string>
 
 using namespace pstac;
 
@@ -121,24 +122,15 @@ bool run(const char* backend) {
                 dg.v, dr.v, fg, fr, sg, sr, gpu->particles().size(), mine.size(), gpu->host_steps(),
                 linear ? "" : " [not compared: round-off has grown to the motion's size]");
   }
-  if (compared < 2) {
-    std::printf("FAIL  pour, backend %s: only %d checkpoints before round-off saturates\n", backend,
-                compared);
-    ok = false;
-  }
-  return ok;
+  const std::string what = std::string("pour, backend ") + backend;
+  return gputest::enough_checkpoints(what.c_str(), compared) && ok;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  if (!gputest::device_or_skip()) {
-    MPI_Finalize();
-    return 77;
-  }
-  bool ok = run("cuda");
-  ok = run("cuda-decomposed") && ok;
-  MPI_Finalize();
-  return ok ? 0 : 1;
+  return gputest::gpu_test_main(argc, argv, [] {
+    const bool single = run("cuda");
+    return run("cuda-decomposed") && single;
+  });
 }
