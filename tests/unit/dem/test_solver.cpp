@@ -1,4 +1,6 @@
 // Solver: restitution, static overlap, rotation switch, pouring, lost particles, periodicity.
+#include "dem/contact_rows.hpp"
+#include "dem/gather.hpp"
 #include "dem/solver.hpp"
 #include "dem/timestep.hpp"
 #include "ensure_mpi.hpp"
@@ -7,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <vector>
 
@@ -389,4 +393,90 @@ TEST_CASE("periodic x: spheres touching across the boundary repel", "[dem][solve
   const auto [na, nb] = run(false, 0.01 - 0.45e-3, 0.45e-3);
   CHECK(na.x == 0.0);
   CHECK(nb.x == 0.0);
+}
+
+// Solver::owned_histories is what the GPU stepper uploads after a host step and what
+// adopt_particles takes back: every pair and wall spring must survive the round trip.
+TEST_CASE("owned_histories and adopt_particles carry every spring over", "[dem][solver]") {
+  ensure_mpi();
+  Law law;
+  law.tangential = TangentialLaw::History;
+  law.mu = 0.5;
+  const double r = 0.5e-3;
+  SolverSettings s;
+  s.dt = t_collision(law, 0.5 * sphere_mass(r), 2 * r) / 50.0;
+  s.rotation = true;
+  s.skin = 0.2 * r;
+  const Domain d = box({0, 0, 0}, {0.01, 0.01, 0.01});
+  auto make = [&] {
+    return std::make_unique<Solver>(MPI_COMM_SELF, d, table(law), std::vector<Wall>{floor_at(0.0)},
+                                    s);
+  };
+  // A sliding, tumbling heap of 5 x 5 x 3 spheres settling on the floor.
+  auto a = make();
+  long id = 0;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 5; ++i) {
+        const std::size_t p = a->particles.add(
+            id++,
+            {0.003 + 2.02 * r * i + 0.3 * r * k, 0.003 + 2.02 * r * j, 1.01 * r + 2.02 * r * k}, r,
+            2500.0, 0);
+        a->particles.v[p] = {0.01, 0.004 * (j - 2), 0.0};
+      }
+  for (int k = 0; k < 600; ++k) a->step();
+  REQUIRE(a->lost() == 0);
+
+  ContactRows rows;
+  std::vector<ContactHistory> walls;
+  a->owned_histories(rows, walls);
+  REQUIRE(rows.rows() == a->owned_count());
+  REQUIRE(walls.size() == a->owned_count());
+  // (row gid, partner gid) -> spring, and gid -> wall spring, of a solver.
+  auto springs = [](const Solver& sv) {
+    ContactRows rr;
+    std::vector<ContactHistory> ww;
+    sv.owned_histories(rr, ww);
+    std::map<std::pair<std::int64_t, std::int64_t>, Vec3> out;
+    for (std::size_t m = 0; m < rr.rows(); ++m) {
+      const std::int64_t g = sv.particles.gid[sv.owned_indices()[m]];
+      for (std::int32_t k = rr.begin(m); k < rr.end(m); ++k)
+        out[{g, rr.partner(k)}] = rr.history(k).tangential;
+      if (!at_rest(ww[m])) out[{g, -1}] = ww[m].tangential;
+    }
+    return out;
+  };
+  const auto before = springs(*a);
+  std::size_t walls_held = 0;
+  for (const auto& [key, x] : before) walls_held += key.second < 0;
+  REQUIRE(before.size() > 20); // pairs in contact, seen from both sides
+  REQUIRE(walls_held > 10);
+
+  auto b = make();
+  b->adopt_particles(dem::owned_particles(*a), walls, rows, a->lost());
+  const auto after = springs(*b);
+  REQUIRE(after.size() == before.size());
+  for (const auto& [key, x] : before) {
+    INFO("gid " << key.first << " partner " << key.second);
+    REQUIRE(after.count(key) == 1);
+    CHECK(norm(after.at(key) - x) == 0.0);
+  }
+  // Without the springs the same state steps on differently; with them, as the original.
+  auto c = make();
+  c->adopt_particles(dem::owned_particles(*a), a->lost());
+  for (int k = 0; k < 50; ++k) a->step(), b->step(), c->step();
+  auto by_gid = [](const Solver& sv) {
+    std::map<std::int64_t, Vec3> out;
+    for (const std::int32_t i : sv.owned_indices()) out[sv.particles.gid[i]] = sv.particles.v[i];
+    return out;
+  };
+  const auto va = by_gid(*a), vb = by_gid(*b), vc = by_gid(*c);
+  double db = 0.0, dc = 0.0, vmax = 0.0;
+  for (const auto& [g, v] : va) {
+    vmax = std::max(vmax, norm(v));
+    db = std::max(db, norm(v - vb.at(g)));
+    dc = std::max(dc, norm(v - vc.at(g)));
+  }
+  CHECK(db <= 1e-12 * vmax);
+  CHECK(dc > 1e-6 * vmax);
 }
