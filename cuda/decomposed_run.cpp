@@ -41,7 +41,7 @@ void DecomposedDeviceRun::step(long n) {
   for (long k = 0; k < n; ++k) {
     // A step that inserts (a pour's batch) is finished on the host: advance_clock()
     // inserts into the host store, which must hold the drifted state first.
-    const bool inserts = solver_.inserts_next_step(); // the same on every rank
+    const bool inserts = solver_.steps_before_insertion(1) == 0; // the same on every rank
     const bool moved = dev_.kick_drift_step();
     pulled_ = false;
     if (inserts) pull();

@@ -16,11 +16,15 @@ bool Solver::inserting() const {
   return false;
 }
 
-bool Solver::inserts_next_step() const {
-  const double t = time + settings_.dt; // as advance_clock() computes it
-  for (const Inserter& ins : inserters_)
-    if (ins.due(t)) return true;
-  return false;
+long Solver::steps_before_insertion(long limit) const {
+  if (!inserting()) return limit;
+  double t = time;
+  for (long k = 0; k < limit; ++k) {
+    t += settings_.dt; // as advance_clock()
+    for (const Inserter& ins : inserters_)
+      if (ins.due(t)) return k;
+  }
+  return limit;
 }
 
 void Solver::compute_forces() {

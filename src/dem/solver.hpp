@@ -107,8 +107,9 @@ public:
   bool inserting() const;
   // Whether the particles' forces (and the springs they advanced) are this step's already.
   bool forces_valid() const { return forces_valid_; }
-  // Whether the next step() inserts particles (an inserter is due at time + dt).
-  bool inserts_next_step() const;
+  // How many of the next `limit` steps run before the first that inserts particles (an
+  // inserter due at that step's time, summed as advance_clock() does); `limit` if none.
+  long steps_before_insertion(long limit) const;
   const std::vector<Inserter>& inserters() const { return inserters_; }
   const BalanceStats& balance() const { return balance_; }
   const parallel::BlockGrid& blocks() const { return blocks_; }

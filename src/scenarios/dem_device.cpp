@@ -44,7 +44,7 @@ public:
     // and comes back with the new particles and every pair and wall spring.
     long done = 0;
     while (done < n) {
-      const long k = steps_before_insertion(n - done);
+      const long k = solver_.steps_before_insertion(n - done);
       if (k > 0) run_on_device(k);
       done += k;
       if (done == n) break;
@@ -114,19 +114,6 @@ private:
     std::vector<dem::ContactHistory> walls;
     solver_.owned_histories(rows, walls);
     dev_.upload(dem::owned_particles(solver_), rows, walls, solver_.forces_valid());
-  }
-
-  // Steps (at most `limit`) before the first one that inserts particles.
-  long steps_before_insertion(long limit) const {
-    if (!solver_.inserting()) return limit;
-    const double dt = solver_.settings().dt;
-    double t = solver_.time;
-    for (long k = 0; k < limit; ++k) {
-      t += dt; // as advance_clock()
-      for (const dem::Inserter& ins : solver_.inserters())
-        if (ins.due(t)) return k;
-    }
-    return limit;
   }
 
   void run_on_device(long n) {

@@ -98,6 +98,14 @@ inline bool enough_checkpoints(const char* what, int compared) {
   return false;
 }
 
+// The yardstick's start: positions moved by up to 1e-11 d per axis (fixed seed), about a
+// hundred times the round-off CPU and GPU inject over a run (see test_device_agreement.cpp).
+inline void perturb_positions(std::vector<Vec3>& x, double d) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (Vec3& p : x) p += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
+}
+
 // A deterministic case for CPU-GPU comparisons.
 struct Case {
   const char* name;

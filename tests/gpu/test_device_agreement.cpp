@@ -26,7 +26,6 @@
 
 #include <cstdio>
 #include <mpi.h>
-#include <random>
 #include <string>
 
 using namespace pstac;
@@ -45,9 +44,7 @@ bool run_case(const Case& c, double d) {
   // The yardstick: the same case from positions perturbed by 1e-11 d.
   dem::Solver ref(MPI_COMM_SELF, c.domain, c.materials, c.walls, c.settings);
   ref.particles = c.particles;
-  std::mt19937_64 rng(99);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (Vec3& x : ref.particles.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
+  gputest::perturb_positions(ref.particles.x, d);
 
   cuda::DeviceSettings ds;
   ds.dt = c.settings.dt;

@@ -17,7 +17,6 @@
 
 #include <cstdio>
 #include <mpi.h>
-#include <random>
 
 using namespace pstac;
 
@@ -37,11 +36,7 @@ bool run_case(const gputest::Case& c, double d, int rank, int nranks) {
     auto s =
         std::make_unique<dem::Solver>(MPI_COMM_WORLD, c.domain, c.materials, c.walls, c.settings);
     if (rank == 0) s->particles = c.particles; // rank 0 adds them; the first rebuild moves them
-    if (perturb && rank == 0) {
-      std::mt19937_64 rng(99);
-      std::uniform_real_distribution<double> u(-1.0, 1.0);
-      for (Vec3& x : s->particles.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
-    }
+    if (perturb && rank == 0) gputest::perturb_positions(s->particles.x, d);
     return s;
   };
   auto cpu = make(false), ref = make(true), host = make(false);

@@ -35,7 +35,6 @@
 #include <map>
 #include <memory>
 #include <mpi.h>
-#include <random>
 #include <string>
 
 using namespace pstac;
@@ -117,9 +116,7 @@ bool run_case(const Case& c) {
   const int segments = 6, seg_steps = 500;
   auto cpu = make_solver(c, c.particles);
   dem::ParticleStore perturbed = c.particles;
-  std::mt19937_64 rng(99);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (Vec3& x : perturbed.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
+  gputest::perturb_positions(perturbed.x, d);
   auto ref = make_solver(c, perturbed);
   auto gsolver = make_solver(c, c.particles);
   // The first forces on the host, as a run's first step would compute them (and the owned

@@ -20,7 +20,6 @@
 #include <cstdio>
 #include <memory>
 #include <mpi.h>
-#include <random>
 #include <string>
 
 using namespace pstac;
@@ -80,9 +79,7 @@ bool run(const char* backend) {
   const PourCase c = pour_case();
   auto cpu = make_solver(c, c.bed);
   dem::ParticleStore perturbed = c.bed;
-  std::mt19937_64 rng(99);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (Vec3& x : perturbed.x) x += Vec3{u(rng), u(rng), u(rng)} * (1e-11 * d);
+  gputest::perturb_positions(perturbed.x, d);
   auto ref = make_solver(c, perturbed);
   auto gsolver = make_solver(c, c.bed);
   std::unique_ptr<scenarios::DeviceStepper> gpu =

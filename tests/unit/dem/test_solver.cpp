@@ -295,6 +295,43 @@ TEST_CASE("pouring adds particles at the rate", "[dem][solver]") {
   for (int c : seen) CHECK(c == 1);
 }
 
+// The GPU stepper runs steps_before_insertion() steps on the device and the next one on the
+// host: it must name exactly the steps at which step() inserts.
+TEST_CASE("steps_before_insertion names the steps that insert", "[dem][solver]") {
+  ensure_mpi();
+  Law law;
+  SolverSettings s;
+  s.dt = 2e-5;
+  s.skin = 0.1e-3;
+  Solver solver(MPI_COMM_SELF, box({-0.01, -0.01, 0}, {0.01, 0.01, 0.04}), table(law),
+                {floor_at(0.0)}, s);
+  InsertSpec spec;
+  spec.mode = InsertSpec::Mode::Pour;
+  spec.region = Region::box({-0.005, -0.005, 0.03}, {0.005, 0.005, 0.035});
+  spec.sizes = SizeDistribution::mono(0.8e-3);
+  spec.density = 2500.0;
+  spec.rate = 5000.0;
+  spec.count = 20;
+  spec.start = 0.3e-3;
+  spec.interval = 1e-3; // a batch every 50 steps from step 15
+  solver.add_inserter(spec);
+  solver.insert_due();
+  int batches = 0;
+  while (solver.inserting()) {
+    const long k = solver.steps_before_insertion(200);
+    REQUIRE(k < 200);
+    const std::size_t before = solver.particles.size();
+    for (long j = 0; j < k; ++j) solver.step();
+    CHECK(solver.particles.size() == before); // nothing inserted before the named step
+    solver.step();
+    CHECK(solver.particles.size() > before); // the named step inserts
+    ++batches;
+  }
+  CHECK(batches >= 4); // 20 particles at up to 5 per batch
+  CHECK(solver.particles.size() == 20u);
+  CHECK(solver.steps_before_insertion(200) == 200);
+}
+
 TEST_CASE("particles leaving a non-periodic side are removed and counted", "[dem][solver]") {
   ensure_mpi();
   Law law;
