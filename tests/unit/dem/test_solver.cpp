@@ -87,6 +87,26 @@ double t_collision(const Law& law, double m_eq, double phi) {
   return kPi / std::sqrt(kn_eq61(law, m_eq, phi) / m_eq * (1.0 - z * z));
 }
 
+// A 20 x 20 x 40 mm box with a floor (dt 2e-5 s) and a pour of 0.8 mm spheres at 5000/s from
+// a box near its top (count, start, interval and velocity set by each test).
+Solver pour_box() {
+  SolverSettings s;
+  s.dt = 2e-5;
+  s.skin = 0.1e-3;
+  return Solver(MPI_COMM_SELF, box({-0.01, -0.01, 0}, {0.01, 0.01, 0.04}), table(Law{}),
+                {floor_at(0.0)}, s);
+}
+
+InsertSpec pour_spec() {
+  InsertSpec spec;
+  spec.mode = InsertSpec::Mode::Pour;
+  spec.region = Region::box({-0.005, -0.005, 0.03}, {0.005, 0.005, 0.035});
+  spec.sizes = SizeDistribution::mono(0.8e-3);
+  spec.density = 2500.0;
+  spec.rate = 5000.0;
+  return spec;
+}
+
 } // namespace
 
 TEST_CASE("collision_time follows the linear law", "[dem][solver]") {
@@ -255,18 +275,8 @@ TEST_CASE("rotation off keeps omega zero under a tangential force", "[dem][solve
 
 TEST_CASE("pouring adds particles at the rate", "[dem][solver]") {
   ensure_mpi();
-  Law law;
-  SolverSettings s;
-  s.dt = 2e-5;
-  s.skin = 0.1e-3;
-  Solver solver(MPI_COMM_SELF, box({-0.01, -0.01, 0}, {0.01, 0.01, 0.04}), table(law),
-                {floor_at(0.0)}, s);
-  InsertSpec spec;
-  spec.mode = InsertSpec::Mode::Pour;
-  spec.region = Region::box({-0.005, -0.005, 0.03}, {0.005, 0.005, 0.035});
-  spec.sizes = SizeDistribution::mono(0.8e-3);
-  spec.density = 2500.0;
-  spec.rate = 5000.0;
+  Solver solver = pour_box();
+  InsertSpec spec = pour_spec();
   spec.count = 40;
   spec.start = 1e-3;
   spec.velocity = {0, 0, -0.3};
@@ -299,18 +309,8 @@ TEST_CASE("pouring adds particles at the rate", "[dem][solver]") {
 // host: it must name exactly the steps at which step() inserts.
 TEST_CASE("steps_before_insertion names the steps that insert", "[dem][solver]") {
   ensure_mpi();
-  Law law;
-  SolverSettings s;
-  s.dt = 2e-5;
-  s.skin = 0.1e-3;
-  Solver solver(MPI_COMM_SELF, box({-0.01, -0.01, 0}, {0.01, 0.01, 0.04}), table(law),
-                {floor_at(0.0)}, s);
-  InsertSpec spec;
-  spec.mode = InsertSpec::Mode::Pour;
-  spec.region = Region::box({-0.005, -0.005, 0.03}, {0.005, 0.005, 0.035});
-  spec.sizes = SizeDistribution::mono(0.8e-3);
-  spec.density = 2500.0;
-  spec.rate = 5000.0;
+  Solver solver = pour_box();
+  InsertSpec spec = pour_spec();
   spec.count = 20;
   spec.start = 0.3e-3;
   spec.interval = 1e-3; // a batch every 50 steps from step 15
