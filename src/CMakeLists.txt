@@ -50,5 +50,8 @@ if(PSTAC_HAVE_CUDA)
 endif()
 # Studies run scenarios in-process; the registry (in scenarios) lists them too, so the two
 # static libraries depend on each other (CMake repeats them on the link line).
-pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_scenarios)
+# Eigen (least squares) and Boost.Math (chi-square, normal quantiles; header-only) for the
+# diagnosis study.
+pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_scenarios
+  Eigen3::Eigen)
 target_link_libraries(pstac_scenarios PUBLIC pstac_studies)

@@ -4,6 +4,7 @@
 #include "core/config/config.hpp"
 #include "core/config/schema.hpp"
 
+#include <map>
 #include <mpi.h>
 #include <string>
 #include <vector>
@@ -16,12 +17,29 @@ struct RunContext {
   std::vector<std::string> command_line;
 };
 
+// One scalar result a scenario hands to studies (the diagnosis compares measured columns with
+// them): its name, dimension (the SI unit a measured column must convert to) and meaning.
+struct OutputSpec {
+  std::string name;
+  config::Dim dim = config::Dim::None;
+  std::string help;
+};
+
+// Scalar results of one run, in SI, by OutputSpec name. NaN: not defined for this run.
+using Outputs = std::map<std::string, double>;
+
 struct ScenarioInfo {
   std::string name;
   std::string help;
   const config::Schema& (*schema)();
   // Runs the scenario; returns the process exit code. Throws InputError/RunError.
   int (*run)(const config::Config& cfg, const RunContext& ctx);
+  // Scenarios that studies can measure: the outputs, and a run that returns them on every rank
+  // of ctx.comm (writing only what its config asks for). Empty / null for studies.
+  std::vector<OutputSpec> outputs = {};
+  Outputs (*measure)(const config::Config& cfg, const RunContext& ctx) = nullptr;
+
+  const OutputSpec* output(const std::string& wanted) const; // nullptr when unknown
 };
 
 const std::vector<ScenarioInfo>& all();
