@@ -10,8 +10,9 @@
 //      refit); candidates that cannot lower chi2 by a 1-dof significant amount are dropped,
 //      and nearly parallel signatures are called confounded,
 //   4. refits each survivor (avatar parameters + strength), finds its interval (profile
-//      likelihood or Wald), and accepts it only if the held-out error falls by more than
-//      gain_sigmas of its own standard error, BIC agrees and the interval excludes nesting,
+//      likelihood or Wald), and accepts it only if the held-out chi2 falls by more than
+//      gain_sigmas times sqrt(2 n_heldout) (the scatter of the held-out chi2 of a right
+//      model), BIC agrees and the interval excludes nesting,
 //   5. answers: a named cause, "confounded" (with the measurement that would separate them),
 //      "no extension justified" or "unexplained"; never a forced pick.
 #include "studies/diagnosis.hpp"
@@ -145,6 +146,15 @@ std::string where_of(const config::Config& cfg, const std::string& section,
     if (w.line > 0) return fmt::format("{}:{}: [{}] {}", w.file, w.line, section, key);
   }
   return fmt::format("{}: [{}] {}", cfg.source_file(), section, key);
+}
+
+// "file:line: [data.NAME]" of a section, from its first key the user wrote.
+std::string section_where(const config::Config& cfg, const std::string& section) {
+  for (const char* key : {"file", "config", "compare", "conditions"})
+    if (cfg.user_set(section, key) && cfg.value(section, key).where.line > 0)
+      return fmt::format("{}:{}: [{}]", cfg.value(section, key).where.file,
+                         cfg.value(section, key).where.line, section);
+  return fmt::format("{}: [{}]", cfg.source_file(), section);
 }
 
 double parse_value(const std::string& text, Dim dim, const std::string& where) {
@@ -421,7 +431,9 @@ Screen screen(Study& st, const Candidate& c, const std::vector<double>& r0, cons
     if (!preds[k]) continue;
     out.ok = true;
     const auto rk = Evaluator::residuals(*preds[k], st.train);
-    const auto pr = project_out(av.jac, st.phi.size(), rk);
+    // Without the avatar's Jacobian (its difference runs failed) nothing is projected out.
+    const std::size_t p_phi = av.jac.size() == rk.size() * st.phi.size() ? st.phi.size() : 0;
+    const auto pr = project_out(av.jac, p_phi, rk);
     const double gain = chi0 - sum_squares(pr);
     probes.push_back(
         {{"strength", strengths[k]}, {"chi2", sum_squares(rk)}, {"linear_refit_gain", gain}});
@@ -430,7 +442,7 @@ Screen screen(Study& st, const Candidate& c, const std::vector<double>& r0, cons
       out.best_strength = strengths[k];
       std::vector<double> delta(rk.size());
       for (std::size_t i = 0; i < rk.size(); ++i) delta[i] = rk[i] - r0[i];
-      out.signature = project_out(av.jac, st.phi.size(), delta);
+      out.signature = project_out(av.jac, p_phi, delta);
     }
   }
   out.j["probes"] = probes;
@@ -463,7 +475,8 @@ double profile_chi2(Study& st, const Candidate& c, double s, const std::vector<d
   if (c.has_strength && s == c.nesting) {
     // The avatar itself, refitted from the same start.
     const auto f = st.residuals_fn(nullptr, 0.0, false, st.train);
-    return least_squares(f, u_phi, st.lsq).chi2;
+    const LsqResult r = least_squares(f, u_phi, st.lsq);
+    return r.ok ? r.chi2 : INFINITY;
   }
   const auto f = st.residuals_fn(&c, s, false, st.train);
   const LsqResult r = least_squares(f, u_phi, st.lsq);
@@ -654,10 +667,10 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   // Data sets and their bindings.
   for (const std::string& name : cfg.instances("data")) {
     const std::string s = "data." + name;
-    st.data.push_back(
-        bind_data(name, cfg.string(s, "file"), cfg.string(s, "config"), cfg.string(s, "conditions"),
-                  cfg.string(s, "compare"), static_cast<int>(cfg.integer(s, "replicates")),
-                  cfg.string(s, "replicate_key"), where_of(cfg, s, "compare"), ctx.comm));
+    st.data.push_back(bind_data(name, cfg.string(s, "file"), cfg.string(s, "config"),
+                                cfg.string(s, "conditions"), cfg.string(s, "compare"),
+                                static_cast<int>(cfg.integer(s, "replicates")),
+                                cfg.string(s, "replicate_key"), section_where(cfg, s), ctx.comm));
   }
   st.phi =
       parse_params(cfg.string("diagnose", "refit"), st.data, where_of(cfg, "diagnose", "refit"));
@@ -840,6 +853,9 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
 
   // 3. Refit the survivors and judge them on the held-out points.
   const auto av_held_pred = st.eval->predict({av_model}, st.held);
+  if (!av_held_pred[0])
+    return cannot_decide("the refitted avatar's held-out simulations fail: " +
+                         st.eval->last_failure());
   const auto r_av_held = Evaluator::residuals(*av_held_pred[0], st.held);
   json jc = json::array();
   std::vector<Fit> fits(st.cands.size());
@@ -1023,6 +1039,9 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     const std::filesystem::path avatar = dir / cfg.string("diagnose", "avatar");
     if (st.root) io::write_text_atomic(avatar, avatar_ini({&base}, rep, notes));
     doc["extended_avatar"] = avatar.string();
+  } else if (st.root) {
+    // No extension: an avatar file left by an earlier run of this study would mislead.
+    std::filesystem::remove(dir / cfg.string("diagnose", "avatar"));
   }
   doc["heldout"] = {
       {"mean_sq_before", sum_squares(r_av_held) / st.held.size()},
@@ -1040,7 +1059,15 @@ const config::Schema& diagnosis_schema() {
 }
 
 int diagnosis_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  return run(cfg, ctx);
+  // The set-up errors (bindings, catalogue, too few points) are raised identically on every
+  // rank: printed once, every rank exits with code 2.
+  try {
+    return run(cfg, ctx);
+  } catch (const CollectiveInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw CollectiveInputError(e.what());
+  }
 }
 
 } // namespace pstac::studies

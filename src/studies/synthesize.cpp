@@ -71,7 +71,23 @@ const config::Schema& synthesize_schema() {
   return schema;
 }
 
+namespace {
+int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx);
+}
+
 int synthesize_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  try {
+    return synthesize(cfg, ctx); // set-up errors are the same on every rank: print once
+  } catch (const CollectiveInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw CollectiveInputError(e.what());
+  }
+}
+
+namespace {
+
+int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
   const std::string where = cfg.source_file() + ": [synthesize]";
@@ -193,5 +209,7 @@ int synthesize_run(const config::Config& cfg, const scenarios::RunContext& ctx) 
   }
   return 0;
 }
+
+} // namespace
 
 } // namespace pstac::studies
