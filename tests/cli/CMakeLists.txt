@@ -79,4 +79,10 @@ if(TARGET pstac)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties("cli/config_reference_current" PROPERTIES LABELS unit
                        ENVIRONMENT "${PSTAC_TEST_ENV}")
+  # The impact diagnosis example (config/diagnose/impacts) runs as the README says.
+  add_test(NAME "cli/diagnose_example"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnose_example.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/diagnose_example)
+  set_tests_properties("cli/diagnose_example" PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endif()
