@@ -48,10 +48,9 @@ if(PSTAC_HAVE_CUDA)
   target_link_libraries(pstac_scenarios PUBLIC pstac_cuda)
   target_compile_definitions(pstac_scenarios PRIVATE PSTAC_WITH_CUDA=1)
 endif()
-# Studies run scenarios in-process; the registry (in scenarios) lists them too, so the two
-# static libraries depend on each other (CMake repeats them on the link line).
+# Studies run scenarios in-process; the application adds them to the scenario registry
+# (studies::register_studies), so the dependency points one way.
 # Eigen (least squares) and Boost.Math (chi-square, normal quantiles; header-only) for the
 # diagnosis study.
 pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_scenarios
   Eigen3::Eigen)
-target_link_libraries(pstac_scenarios PUBLIC pstac_studies)

@@ -1,5 +1,5 @@
 # The pstac executable.
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(pstac ${app_srcs})
-target_link_libraries(pstac PRIVATE pstac_scenarios pstac_options)
+target_link_libraries(pstac PRIVATE pstac_studies pstac_scenarios pstac_options)
 set_target_properties(pstac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

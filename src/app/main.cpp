@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "core/mpi_guard.hpp"
 #include "scenarios/registry.hpp"
+#include "studies/registration.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -21,6 +22,7 @@ int run(int argc, char** argv) {
   using namespace pstac;
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  studies::register_studies(); // the application assembles the registry (DESIGN.md)
 
   std::vector<std::pair<std::string, std::string>> names;
   for (const auto& s : scenarios::all()) names.emplace_back(s.name, s.help);

@@ -3,10 +3,6 @@
 #include "scenarios/impact.hpp"
 #include "scenarios/pile.hpp"
 #include "scenarios/rheometer.hpp"
-#include "studies/calibration.hpp"
-#include "studies/diagnosis.hpp"
-#include "studies/fill_height.hpp"
-#include "studies/synthesize.hpp"
 
 #include <limits>
 
@@ -55,29 +51,35 @@ const OutputSpec* ScenarioInfo::output(const std::string& wanted) const {
   return nullptr;
 }
 
-const std::vector<ScenarioInfo>& all() {
-  static const std::vector<ScenarioInfo> list = {
+namespace {
+
+// The scenarios of this library; studies (a module above this one) are added by the
+// application through add_scenario(), so that dependencies point down.
+std::vector<ScenarioInfo>& registry() {
+  static std::vector<ScenarioInfo> list = {
       {"pile", "particles poured on a plate form a pile; measures the angle of repose",
        &pile_schema, &pile_run, pile_outputs(), &pile_measure},
       {"rheometer", "virtual FT4 rheometer: downward test, blade force, torque and flow energy",
        &rheometer_schema, &rheometer_run, rheometer_outputs(), &rheometer_measure},
       {"impact", "one sphere hits a plane or a sphere: restitution, spin, rebound angle",
        &impact_schema, &impact_run, impact_outputs(), &impact_measure},
-      // Studies run the scenarios above in-process (src/studies/).
-      {"calibrate", "study: mu_pp (VE1), mu_pv (VE2) and V_max (rheometer) of a virtual avatar",
-       &studies::calibration_schema, &studies::calibration_run},
-      {"fill_height", "study: rheometer at several fill heights, dE/dh line fits and N-RMS errors",
-       &studies::fill_height_schema, &studies::fill_height_run},
-      {"synthesize",
-       "study: measured-format data from a scenario run at planned conditions, "
-       "with a hidden model and noise (for tests and designs)",
-       &studies::synthesize_schema, &studies::synthesize_run},
-      {"diagnose",
-       "study: what the model gets wrong against measured data; screens, fits and "
-       "selects model extensions on held-out data",
-       &studies::diagnosis_schema, &studies::diagnosis_run},
   };
   return list;
+}
+
+} // namespace
+
+const std::vector<ScenarioInfo>& all() {
+  return registry();
+}
+
+void add_scenario(ScenarioInfo info) {
+  for (auto& s : registry())
+    if (s.name == info.name) {
+      s = std::move(info);
+      return;
+    }
+  registry().push_back(std::move(info));
 }
 
 const ScenarioInfo* find(const std::string& name) {

@@ -42,7 +42,12 @@ struct ScenarioInfo {
   const OutputSpec* output(const std::string& wanted) const; // nullptr when unknown
 };
 
+// Every registered scenario: this library's own (pile, rheometer, impact), then whatever was
+// added (the studies, by studies::register_studies() from the application).
 const std::vector<ScenarioInfo>& all();
+// Adds a scenario or study to the registry (replacing one of the same name). Not thread-safe:
+// call before any lookup, as main() does.
+void add_scenario(ScenarioInfo info);
 const ScenarioInfo* find(const std::string& name);
 // SchemaLookup for config::load.
 const config::Schema* schema_of(const std::string& name);

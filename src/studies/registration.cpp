@@ -1,0 +1,29 @@
+#include "studies/registration.hpp"
+
+#include "scenarios/registry.hpp"
+#include "studies/calibration.hpp"
+#include "studies/diagnosis.hpp"
+#include "studies/fill_height.hpp"
+#include "studies/synthesize.hpp"
+
+namespace pstac::studies {
+
+void register_studies() {
+  // Studies run the scenarios in-process; they have no outputs of their own for other studies.
+  scenarios::add_scenario(
+      {"calibrate", "study: mu_pp (VE1), mu_pv (VE2) and V_max (rheometer) of a virtual avatar",
+       &calibration_schema, &calibration_run});
+  scenarios::add_scenario(
+      {"fill_height", "study: rheometer at several fill heights, dE/dh line fits and N-RMS errors",
+       &fill_height_schema, &fill_height_run});
+  scenarios::add_scenario({"synthesize",
+                           "study: measured-format data from a scenario run at planned "
+                           "conditions, with a hidden model and noise (for tests and designs)",
+                           &synthesize_schema, &synthesize_run});
+  scenarios::add_scenario({"diagnose",
+                           "study: what the model gets wrong against measured data; screens, "
+                           "fits and selects model extensions on held-out data",
+                           &diagnosis_schema, &diagnosis_run});
+}
+
+} // namespace pstac::studies
