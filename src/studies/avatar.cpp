@@ -13,7 +13,8 @@ bool is_material_section(const std::string& s) {
 } // namespace
 
 std::string avatar_ini(const std::vector<const config::Config*>& sources,
-                       const Replacements& calibrated, const std::vector<std::string>& notes) {
+                       const Replacements& calibrated, const std::vector<std::string>& notes,
+                       const std::string& mark) {
   std::string out;
   for (const auto& n : notes) out += "# " + n + "\n";
   std::set<std::string> done;
@@ -27,7 +28,7 @@ std::string avatar_ini(const std::vector<const config::Config*>& sources,
       for (const auto& key : cfg->key_order_.at(section)) {
         const config::Value& v = cfg->value(section, key);
         if (rep != calibrated.end() && rep->second.count(key)) {
-          out += key + " = " + rep->second.at(key) + "   # calibrated\n";
+          out += key + " = " + rep->second.at(key) + "   # " + mark + "\n";
           written.insert(key);
         } else if (!v.from_default) {
           out += key + " = " + v.text + "\n";
@@ -35,7 +36,7 @@ std::string avatar_ini(const std::vector<const config::Config*>& sources,
       }
       if (rep != calibrated.end())
         for (const auto& [key, value] : rep->second)
-          if (!written.count(key)) out += key + " = " + value + "   # calibrated\n";
+          if (!written.count(key)) out += key + " = " + value + "   # " + mark + "\n";
     }
   }
   return out;

@@ -16,8 +16,9 @@ using Replacements = std::map<std::string, std::map<std::string, std::string>>;
 
 // INI text with every [material.*] and [contact.*.*] section of `sources` (first source that
 // has a section wins; only keys the user set, as written), with `calibrated` keys replaced
-// and marked, after a comment header `notes` (one line each).
+// and marked with a comment `# MARK`, after a comment header `notes` (one line each).
 std::string avatar_ini(const std::vector<const config::Config*>& sources,
-                       const Replacements& calibrated, const std::vector<std::string>& notes);
+                       const Replacements& calibrated, const std::vector<std::string>& notes,
+                       const std::string& mark = "calibrated");
 
 } // namespace pstac::studies

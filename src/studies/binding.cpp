@@ -96,8 +96,8 @@ BoundData bind_data(const std::string& name, const std::string& measured_file,
   b.name = name;
   b.config_path = config_path;
   b.data = io::read_measured_data(measured_file);
-  const config::Config base = config::load(config_path, {}, &scenarios::schema_of, comm);
-  b.scenario = base.scenario();
+  b.base = config::load(config_path, {}, &scenarios::schema_of, comm);
+  b.scenario = b.base.scenario();
   b.info = scenarios::find(b.scenario);
   if (!b.info || !b.info->measure)
     throw InputError(fmt::format("{}: config {} is scenario '{}', which has no outputs to "

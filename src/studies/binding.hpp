@@ -29,6 +29,7 @@ struct BoundData {
   std::string name;        // [data.NAME]
   std::string config_path; // the scenario config the avatar runs at these conditions
   std::string scenario;    // the scenario of that config
+  config::Config base;     // that config as loaded, without conditions
   const scenarios::ScenarioInfo* info = nullptr;
   io::MeasuredData data;
   std::vector<ConditionBinding> conditions;

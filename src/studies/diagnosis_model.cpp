@@ -103,27 +103,39 @@ std::vector<double> Evaluator::residuals(const std::vector<Prediction>& p,
   return r;
 }
 
-std::optional<std::vector<double>>
-Evaluator::predict_row(const Model& m, int ds, const std::vector<std::string>& conditions,
-                       const std::vector<std::string>& outputs) {
+std::vector<std::vector<std::optional<std::vector<double>>>>
+Evaluator::predict_at(const std::vector<Model>& models, int ds,
+                      const std::vector<std::vector<std::string>>& conditions,
+                      const std::vector<std::string>& outputs) {
   const BoundData& d = data_[ds];
-  const auto mo = model_overrides(m);
   std::vector<FarmJob> jobs;
-  for (int r = 0; r < d.replicates; ++r) {
-    FarmJob j{d.config_path, d.scenario, conditions};
-    j.overrides.insert(j.overrides.end(), mo.begin(), mo.end());
-    if (!d.replicate_key.empty())
-      j.overrides.push_back(fmt::format("{}={}", d.replicate_key, 1 + r));
-    jobs.push_back(std::move(j));
-  }
+  for (const auto& cond : conditions)
+    for (const Model& m : models) {
+      const auto mo = model_overrides(m);
+      for (int r = 0; r < d.replicates; ++r) {
+        FarmJob j{d.config_path, d.scenario, cond};
+        j.overrides.insert(j.overrides.end(), mo.begin(), mo.end());
+        if (!d.replicate_key.empty())
+          j.overrides.push_back(fmt::format("{}={}", d.replicate_key, 1 + r));
+        jobs.push_back(std::move(j));
+      }
+    }
   const auto res = farm_.run(jobs);
-  std::vector<double> mean(outputs.size(), 0.0);
-  for (const auto& r : res) {
-    if (!r.ok) return std::nullopt;
-    for (std::size_t k = 0; k < outputs.size(); ++k)
-      mean[k] += r.outputs.at(outputs[k]) / res.size();
-  }
-  return mean;
+  std::vector<std::vector<std::optional<std::vector<double>>>> out(
+      conditions.size(), std::vector<std::optional<std::vector<double>>>(models.size()));
+  std::size_t j = 0;
+  for (std::size_t c = 0; c < conditions.size(); ++c)
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      std::vector<double> mean(outputs.size(), 0.0);
+      bool ok = true;
+      for (int r = 0; r < d.replicates; ++r, ++j) {
+        if (!res[j].ok) ok = false;
+        for (std::size_t k = 0; ok && k < outputs.size(); ++k)
+          mean[k] += res[j].outputs.at(outputs[k]) / d.replicates;
+      }
+      if (ok) out[c][m] = mean;
+    }
+  return out;
 }
 
 } // namespace pstac::studies

@@ -66,10 +66,13 @@ public:
   // Standardised residuals (y - mean) / sqrt(sigma^2 + se^2).
   static std::vector<double> residuals(const std::vector<Prediction>& p,
                                        const std::vector<Point>& pts);
-  // Predictions at arbitrary condition overrides of a data set's row (for probing).
-  std::optional<std::vector<double>> predict_row(const Model& m, int ds,
-                                                 const std::vector<std::string>& conditions,
-                                                 const std::vector<std::string>& outputs);
+  // Replicate means of `outputs` of each model at each set of condition overrides of data set
+  // `ds` (for probing new conditions), all in one farm call: result[condition][model],
+  // nullopt where a run failed.
+  std::vector<std::vector<std::optional<std::vector<double>>>>
+  predict_at(const std::vector<Model>& models, int ds,
+             const std::vector<std::vector<std::string>>& conditions,
+             const std::vector<std::string>& outputs);
   const std::string& last_failure() const { return failure_; }
 
 private:
