@@ -1,8 +1,9 @@
 # Chung & Ooi (2011) two-body benchmarks: serial, header-only contact laws plus the host-only
-# restitution matching; no solver, MPI or config loader needed.
+# restitution matching and the two-body step of the impact scenario; no solver, MPI or config loader needed.
 add_executable(validate_chung_ooi validate_chung_ooi.cpp
                ${PROJECT_SOURCE_DIR}/src/dem/contact/hertz_restitution.cpp
-               ${PROJECT_SOURCE_DIR}/src/dem/contact/pair_setup.cpp)
+               ${PROJECT_SOURCE_DIR}/src/dem/contact/pair_setup.cpp
+               ${PROJECT_SOURCE_DIR}/src/dem/two_body_impact.cpp)
 target_include_directories(validate_chung_ooi PRIVATE ${PROJECT_SOURCE_DIR}/src
                                                  ${PROJECT_SOURCE_DIR}/validation)
 target_link_libraries(validate_chung_ooi PRIVATE pstac_options)

@@ -1,14 +1,14 @@
 // Chung & Ooi (2011) tests 1-4: two-body impacts through contact_force() with velocity Verlet.
 //
-// Each case integrates one or two spheres (no gravity) with dem/integrator.hpp's half_kick and
-// drift, the contact built by sphere_sphere_contact()/sphere_wall_contact() and the force from
-// contact_force(), exactly as the solver does per pair, and compares with closed forms and the
-// digitised curves in data/. See README.md for the physics, tolerances and sources.
-// Usage: validate_chung_ooi [--out DIR] [--data DIR]; exits 1 when any check fails.
+// Each case integrates one or two spheres (no gravity) with dem::integrate_impact (the impact
+// scenario's two-body step: the solver's half_kick and drift, the contact built by
+// sphere_sphere_contact()/sphere_wall_contact() and the force from contact_force()), and compares
+// with closed forms and the digitised curves in data/. See README.md for the physics, tolerances
+// and sources. Usage: validate_chung_ooi [--out DIR] [--data DIR]; exits 1 when any check fails.
 #include "common/report.hpp"
 #include "dem/contact/contact_law.hpp"
 #include "dem/contact/pair_setup.hpp"
-#include "dem/integrator.hpp"
+#include "dem/two_body_impact.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -143,10 +143,9 @@ HertzClosedForm hertz_closed_form(double e_star, double r_eq, double m_eq, doubl
 // ---------------------------------------------------------------------------------------
 // Two-body integration
 
-struct Sample {
-  double t, overlap, force;
-};
+using Sample = ImpactSample;
 
+// The solver's two-body step (dem::integrate_impact) with the outcome this program reads.
 struct ImpactResult {
   Vec3 v, w;               // of sphere i after the contact (or at t_max)
   double contact_time = 0; // from the interpolated start to end of overlap
@@ -155,102 +154,33 @@ struct ImpactResult {
   std::vector<Sample> samples; // filled when asked
 };
 
-// Sphere (radius r, mass m, solid-sphere inertia) hitting the plane z = 0 from above.
-ImpactResult impact_plane(const PairParams& p, double r, double m, const Vec3& v0, double dt,
-                          double t_max, bool keep_samples) {
-  const double inertia = 0.4 * m * r * r;
-  const Vec3 n{0.0, 0.0, 1.0};
-  const Vec3 zero{};
-  Vec3 x{0.0, 0.0, r + 0.5 * std::fabs(v0.z) * dt}; // touches during the first step
-  Vec3 v = v0, w{}, f{}, t{};
-  ContactHistory h{};
-  ImpactResult res;
-  double t_now = 0.0, t_start = -1.0, overlap_prev = r - x.z;
-  bool touched = false;
-  const long max_steps = static_cast<long>(std::ceil(t_max / dt));
-  for (long step = 0; step < max_steps; ++step) {
-    half_kick(v, w, f, t, m, inertia, zero, dt, true);
-    drift(x, v, dt);
-    t_now += dt;
-    const double overlap = r - x.z;
-    if (overlap > 0.0) {
-      if (!touched) {
-        touched = true;
-        t_start = t_now - dt * overlap / (overlap - overlap_prev);
-        h = ContactHistory{};
-      }
-      const ContactInput c = sphere_wall_contact(n, overlap, r, m, v, w, zero, zero, dt);
-      const ContactOutput out = contact_force(p, c, h);
-      f = out.force;
-      t = out.torque_t + out.torque_r;
-      res.force_peak = std::fmax(res.force_peak, out.normal_force);
-      if (keep_samples) res.samples.push_back({t_now - t_start, overlap, out.normal_force});
-    } else {
-      f = {};
-      t = {};
-      if (touched) {
-        res.contact_time = t_now - dt * (-overlap) / (overlap_prev - overlap) - t_start;
-        res.separated = true;
-        half_kick(v, w, f, t, m, inertia, zero, dt, true);
-        break;
-      }
-    }
-    half_kick(v, w, f, t, m, inertia, zero, dt, true);
-    overlap_prev = overlap;
-  }
-  res.v = v;
-  res.w = w;
-  return res;
+ImpactResult result_of(const ImpactTrace& t) {
+  return {t.i.v, t.i.w, t.contact_time, t.force_peak, t.separated, t.samples};
 }
 
-// Two equal spheres approaching head-on at ±v along x (test 1).
+// Sphere (radius r, mass m, solid-sphere inertia) hitting the plane z = 0 from above; it
+// touches during the first step.
+ImpactResult impact_plane(const PairParams& p, double r, double m, const Vec3& v0, double dt,
+                          double t_max, bool keep_samples) {
+  ImpactBody i, plane;
+  i.radius = r;
+  i.mass = m;
+  i.v = v0;
+  i.x = {0.0, 0.0, r + 0.5 * std::fabs(v0.z) * dt};
+  return result_of(integrate_impact(p, i, plane, {dt, t_max, true, keep_samples}));
+}
+
+// Two equal free spheres approaching head-on at ±v along x (test 1).
 ImpactResult impact_spheres(const PairParams& p, double r, double m, double v, double dt,
                             bool keep_samples) {
-  const double inertia = 0.4 * m * r * r;
-  const Vec3 zero{};
-  Vec3 xi{r + 0.5 * v * dt, 0, 0}, xj{-r - 0.5 * v * dt, 0, 0};
-  Vec3 vi{-v, 0, 0}, vj{v, 0, 0}, wi{}, wj{}, fi{}, fj{}, ti{}, tj{};
-  ContactHistory h{};
-  ImpactResult res;
-  double t_now = 0.0, t_start = -1.0, overlap_prev = 2.0 * r - (xi.x - xj.x);
-  bool touched = false;
-  for (long step = 0; step < 10000000; ++step) {
-    half_kick(vi, wi, fi, ti, m, inertia, zero, dt, true);
-    half_kick(vj, wj, fj, tj, m, inertia, zero, dt, true);
-    drift(xi, vi, dt);
-    drift(xj, vj, dt);
-    t_now += dt;
-    const Vec3 dx = xi - xj;
-    const double dist = norm(dx);
-    const double overlap = 2.0 * r - dist;
-    if (overlap > 0.0) {
-      if (!touched) {
-        touched = true;
-        t_start = t_now - dt * overlap / (overlap - overlap_prev);
-      }
-      const ContactInput c = sphere_sphere_contact(dx, dist, r, r, m, m, vi, vj, wi, wj, dt);
-      const ContactOutput out = contact_force(p, c, h);
-      fi = out.force;
-      fj = -out.force;
-      ti = out.torque_t + out.torque_r;
-      tj = out.torque_t - out.torque_r; // equal radii: j's lever equals i's
-      res.force_peak = std::fmax(res.force_peak, out.normal_force);
-      if (keep_samples) res.samples.push_back({t_now - t_start, overlap, out.normal_force});
-    } else {
-      fi = fj = ti = tj = {};
-      if (touched) {
-        res.contact_time = t_now - dt * (-overlap) / (overlap_prev - overlap) - t_start;
-        res.separated = true;
-        break;
-      }
-    }
-    half_kick(vi, wi, fi, ti, m, inertia, zero, dt, true);
-    half_kick(vj, wj, fj, tj, m, inertia, zero, dt, true);
-    overlap_prev = overlap;
-  }
-  res.v = vi;
-  res.w = wi;
-  return res;
+  ImpactBody i, j;
+  i.radius = j.radius = r;
+  i.mass = j.mass = m;
+  i.x = {r + 0.5 * v * dt, 0, 0};
+  j.x = {-r - 0.5 * v * dt, 0, 0};
+  i.v = {-v, 0, 0};
+  j.v = {v, 0, 0};
+  return result_of(integrate_impact(p, i, j, {dt, 1e7 * dt, true, keep_samples}));
 }
 
 // ---------------------------------------------------------------------------------------
