@@ -1,12 +1,12 @@
 #include "dem/particles.hpp"
 
-#include <numbers>
+#include "dem/sphere.hpp"
 
 namespace pstac::dem {
 
 std::size_t ParticleStore::add(std::int64_t id, const Vec3& pos, double r, double density, int mat,
                                std::uint32_t flag) {
-  const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double m = sphere_mass(density, r);
   gid.push_back(id);
   x.push_back(pos);
   v.push_back({});
@@ -15,7 +15,7 @@ std::size_t ParticleStore::add(std::int64_t id, const Vec3& pos, double r, doubl
   t.push_back({});
   radius.push_back(r);
   mass.push_back(m);
-  inertia.push_back(0.4 * m * r * r); // solid sphere
+  inertia.push_back(sphere_inertia(m, r));
   material.push_back(mat);
   flags.push_back(flag);
   return gid.size() - 1;

@@ -2,6 +2,7 @@
 
 #include "dem/contact/contact_law.hpp"
 #include "dem/integrator.hpp"
+#include "dem/sphere.hpp"
 
 #include <cmath>
 
@@ -10,7 +11,7 @@ namespace pstac::dem {
 namespace {
 
 double inertia_of(const ImpactBody& b) {
-  return 0.4 * b.mass * b.radius * b.radius;
+  return sphere_inertia(b.mass, b.radius);
 }
 
 // Contact of i with j as contact_force() wants it; overlap <= 0 means apart.

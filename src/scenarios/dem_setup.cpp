@@ -3,13 +3,13 @@
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
 #include "dem/materials.hpp"
+#include "dem/sphere.hpp"
 #include "dem/timestep.hpp"
 #include "mesh/mesh_setup.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace pstac::scenarios {
 
@@ -293,7 +293,7 @@ double shortest_collision_time(const std::vector<dem::InsertSpec>& specs,
   for (const auto& s : specs)
     for (double d : {s.sizes.min_diameter(), s.sizes.max_diameter()}) {
       const double r = 0.5 * d;
-      kinds.push_back({s.material, r, s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r});
+      kinds.push_back({s.material, r, dem::sphere_mass(s.density, r)});
     }
   double tc = std::numeric_limits<double>::infinity();
   for (const auto& a : kinds) {

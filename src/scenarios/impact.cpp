@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "dem/contact/pair_geometry.hpp"
 #include "dem/materials.hpp"
+#include "dem/sphere.hpp"
 #include "dem/two_body_impact.hpp"
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
@@ -87,10 +88,6 @@ struct ImpactSetup {
   double v_n, v_t, w0;
 };
 
-double mass_of(double radius, double density) {
-  return density * 4.0 / 3.0 * dem::kPi * radius * radius * radius;
-}
-
 ImpactSetup setup_impact(const config::Config& cfg) {
   const dem::MaterialTable table = dem::build_material_table(cfg);
   const std::string where = cfg.source_file() + ": [impact]";
@@ -114,7 +111,7 @@ ImpactSetup setup_impact(const config::Config& cfg) {
   st.t_hat = {1.0, 0.0, 0.0};
 
   st.i.radius = r;
-  st.i.mass = mass_of(r, table.materials[a].density);
+  st.i.mass = dem::sphere_mass(table.materials[a].density, r);
   st.i.v = {st.v_t, 0.0, -st.v_n};
   // Chung & Ooi's ω: contact point (at -r n) moves at v_t + r ω, i.e. ω = -w_y.
   st.i.w = {0.0, -st.w0, 0.0};
@@ -126,7 +123,7 @@ ImpactSetup setup_impact(const config::Config& cfg) {
     const double rt =
         cfg.real("impact", "target_radius") > 0.0 ? cfg.real("impact", "target_radius") : r;
     st.j.radius = rt;
-    st.j.mass = mass_of(rt, table.materials[b].density);
+    st.j.mass = dem::sphere_mass(table.materials[b].density, rt);
     st.j.free = target == "sphere_free";
   }
   if (st.pair.normal == dem::NormalLaw::Hertz && !(st.pair.e_star > 0.0))
