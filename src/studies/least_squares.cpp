@@ -50,11 +50,9 @@ LsqResult least_squares(const BatchResiduals& f, std::vector<double> u0, const L
   if (p == 0) return res;
   double lambda = 1e-3;
   Eigen::MatrixXd J;
-  bool have_j = false;
   for (int it = 0; it < s.max_iterations; ++it) {
     res.iterations = it + 1;
     if (!jacobian(f, res.u, res.r, s.fd_step, J, res.evaluations)) break;
-    have_j = true;
     const Eigen::Map<const Eigen::VectorXd> r(res.r.data(),
                                               static_cast<Eigen::Index>(res.r.size()));
     const Eigen::MatrixXd A = J.transpose() * J;
@@ -88,8 +86,10 @@ LsqResult least_squares(const BatchResiduals& f, std::vector<double> u0, const L
     }
     if (!improved) break;
   }
-  // Covariance at the best point (J^T J)^-1 (the residuals are already standardised).
-  if (jacobian(f, res.u, res.r, s.fd_step, J, res.evaluations) || have_j) {
+  // Covariance at the best point (J^T J)^-1 (the residuals are already standardised). Where
+  // the Jacobian's runs fail there, none is reported (an older one would be at another point);
+  // the farm's cache answers the runs when the last iteration already took them.
+  if (jacobian(f, res.u, res.r, s.fd_step, J, res.evaluations)) {
     const Eigen::MatrixXd A = J.transpose() * J;
     Eigen::MatrixXd C = A.completeOrthogonalDecomposition().pseudoInverse();
     res.jac.assign(res.r.size() * p, 0.0);

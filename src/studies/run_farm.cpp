@@ -2,6 +2,7 @@
 
 #include "core/config/config.hpp"
 #include "core/error.hpp"
+#include "pstac/build_info.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -88,8 +89,22 @@ RunFarm::~RunFarm() {
   if (group_comm_ != MPI_COMM_NULL) MPI_Comm_free(&group_comm_);
 }
 
-std::string RunFarm::key_of(const FarmJob& job) const {
-  std::string k = job.scenario + "|" + job.config;
+// FNV-1a of the effective configuration (every key, included files and defaults resolved),
+// read the same way on every rank; with the build's git describe.
+const std::string& RunFarm::digest_of(const std::string& config) {
+  auto it = digests_.find(config);
+  if (it == digests_.end()) {
+    const std::string text = config::load_local(config, {}, &scenarios::schema_of).effective_ini() +
+                             pstac::build::git_describe;
+    std::uint64_t h = 1469598103934665603ULL;
+    for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ULL;
+    it = digests_.emplace(config, fmt::format("{:016x}", h)).first;
+  }
+  return it->second;
+}
+
+std::string RunFarm::key_of(const FarmJob& job) {
+  std::string k = job.scenario + "|" + job.config + "@" + digest_of(job.config);
   for (const auto& o : job.overrides) k += "|" + o;
   return k;
 }

@@ -28,7 +28,10 @@ public:
   // Collective over `comm`. The ranks are split into groups of `ranks_per_run` (the last
   // group may be smaller); each group runs one job at a time on its own communicator.
   // `dir`: run directories go to dir/runs/NNNNNN for scenarios that write them, and the log
-  // to dir/runs.tsv; with `resume`, finished runs found in that log are not run again.
+  // to dir/runs.tsv; with `resume`, finished runs found in that log are not run again. A run
+  // is known by its config's path and content (every value, included files too), its
+  // overrides and the pstac build (git describe): editing a config or rebuilding another
+  // version runs it anew.
   RunFarm(MPI_Comm comm, int ranks_per_run, std::filesystem::path dir, bool resume, bool quiet);
   ~RunFarm();
   RunFarm(const RunFarm&) = delete;
@@ -43,7 +46,8 @@ public:
   int groups() const { return groups_; }
 
 private:
-  std::string key_of(const FarmJob& job) const;
+  std::string key_of(const FarmJob& job);
+  const std::string& digest_of(const std::string& config);
   void append_log(const std::string& key, const FarmResult& r);
 
   MPI_Comm comm_;
@@ -52,6 +56,7 @@ private:
   std::filesystem::path dir_;
   bool quiet_ = false;
   std::map<std::string, FarmResult> cache_;
+  std::map<std::string, std::string> digests_; // config path -> digest of its content
   std::FILE* log_ = nullptr;
   long runs_ = 0, cache_hits_ = 0, next_dir_ = 0;
 };
