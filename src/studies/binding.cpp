@@ -88,6 +88,26 @@ std::vector<std::string> BoundData::row_overrides(std::size_t row) const {
   return ov;
 }
 
+std::vector<ConditionBinding> bind_conditions(const io::MeasuredData& data,
+                                              const std::string& conditions,
+                                              const std::string& scenario,
+                                              const std::string& where) {
+  std::vector<ConditionBinding> out;
+  for (const auto& [col, key] : parse_pairs(conditions, where + " conditions")) {
+    ConditionBinding c{col, column_index(data, col), key};
+    if (c.index < 0)
+      throw InputError(fmt::format("{} conditions: the measured file {} has no column '{}' "
+                                   "(columns: {})",
+                                   where, data.source_file, col, column_names(data)));
+    const config::KeySpec& k = require_key(scenario, key, where + " conditions");
+    if (k.type != config::Type::Real)
+      throw InputError(where + " conditions: key '" + key + "' is not a real number");
+    check_unit(data.columns[c.index], k.dim, "key '" + key + "'", where + " conditions");
+    out.push_back(c);
+  }
+  return out;
+}
+
 BoundData bind_data(const std::string& name, const std::string& measured_file,
                     const std::string& config_path, const std::string& conditions,
                     const std::string& compare, int replicates, const std::string& replicate_key,
@@ -113,18 +133,7 @@ BoundData bind_data(const std::string& name, const std::string& measured_file,
     if (k.type != config::Type::Integer)
       throw InputError(where + ": replicate_key '" + replicate_key + "' is not an integer key");
   }
-  for (const auto& [col, key] : parse_pairs(conditions, where + " conditions")) {
-    ConditionBinding c{col, column_index(b.data, col), key};
-    if (c.index < 0)
-      throw InputError(fmt::format("{} conditions: the measured file {} has no column '{}' "
-                                   "(columns: {})",
-                                   where, measured_file, col, column_names(b.data)));
-    const config::KeySpec& k = require_key(b.scenario, key, where + " conditions");
-    if (k.type != config::Type::Real)
-      throw InputError(where + " conditions: key '" + key + "' is not a real number");
-    check_unit(b.data.columns[c.index], k.dim, "key '" + key + "'", where + " conditions");
-    b.conditions.push_back(c);
-  }
+  b.conditions = bind_conditions(b.data, conditions, b.scenario, where);
   const auto pairs = parse_pairs(compare, where + " compare");
   if (pairs.empty()) throw InputError(where + ": compare names no measured column");
   for (const auto& [col, out] : pairs) {

@@ -56,6 +56,13 @@ const config::KeySpec* find_key_spec(const config::Schema& schema, const std::st
 const config::KeySpec& require_key(const std::string& scenario, const std::string& dotted,
                                    const std::string& where);
 
+// "COLUMN:section.key, ..." against the file's columns and the scenario's schema: the column
+// must exist, the key be a real number of `scenario` and the column's unit of the key's kind.
+std::vector<ConditionBinding> bind_conditions(const io::MeasuredData& data,
+                                              const std::string& conditions,
+                                              const std::string& scenario,
+                                              const std::string& where);
+
 // Reads the measured file and checks the binding against the scenario of `config_path`:
 // unknown columns, keys or outputs, a column whose unit is not of its key's or output's kind,
 // a compared column without uncertainty. `where` names the [data.NAME] section.

@@ -30,8 +30,8 @@ public:
   // `dir`: run directories go to dir/runs/NNNNNN for scenarios that write them, and the log
   // to dir/runs.tsv; with `resume`, finished runs found in that log are not run again. A run
   // is known by its config's path and content (every value, included files too), its
-  // overrides and the pstac build (git describe): editing a config or rebuilding another
-  // version runs it anew.
+  // overrides and the pstac build (git describe at configure time): editing a config or
+  // configuring another version runs it anew.
   RunFarm(MPI_Comm comm, int ranks_per_run, std::filesystem::path dir, bool resume, bool quiet);
   ~RunFarm();
   RunFarm(const RunFarm&) = delete;

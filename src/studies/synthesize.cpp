@@ -97,16 +97,8 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
   if (!info || !info->measure)
     throw InputError(where + " config: scenario '" + base.scenario() + "' has no outputs");
   const io::MeasuredData plan = io::read_measured_data(cfg.string("synthesize", "plan"));
-  std::vector<ConditionBinding> conds;
-  for (const auto& [col, key] :
-       parse_pairs(cfg.string("synthesize", "conditions"), where + " conditions")) {
-    ConditionBinding c{col, -1, key};
-    for (std::size_t i = 0; i < plan.columns.size(); ++i)
-      if (plan.columns[i].name == col) c.index = static_cast<int>(i);
-    if (c.index < 0) throw InputError(where + " conditions: the plan has no column '" + col + "'");
-    require_key(base.scenario(), key, where + " conditions");
-    conds.push_back(c);
-  }
+  const std::vector<ConditionBinding> conds =
+      bind_conditions(plan, cfg.string("synthesize", "conditions"), base.scenario(), where);
   std::vector<OutCol> outs;
   for (const std::string& item : split_list(cfg.string("synthesize", "outputs"))) {
     const auto f = split_list(item, ':');

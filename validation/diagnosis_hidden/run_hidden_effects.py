@@ -13,6 +13,7 @@ Usage: run_hidden_effects.py PSTAC SOURCE_DIR OUT_DIR [MPIEXEC...]
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -88,6 +89,8 @@ def main():
     for name, (hidden, variant, want, causes, strength) in CASES.items():
         for seed in SEEDS:
             case = os.path.join(out, f"{name}-s{seed}")
+            # A fresh folder: a runs.tsv left by an earlier build must not answer for this one.
+            shutil.rmtree(case, ignore_errors=True)
             hidden_dir = os.path.join(case, "truth")  # the diagnosis never reads this folder
             os.makedirs(hidden_dir, exist_ok=True)
             measured = os.path.join(case, "measured.csv")
