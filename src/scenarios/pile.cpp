@@ -46,10 +46,12 @@ config::Schema make_schema() {
   return s;
 }
 
-dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& solver) {
-  // Rank 0 measures the whole pile; the others return an empty (invalid) result.
+// Rank 0 measures the whole pile; the others return an empty (invalid) result and no mass.
+dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& solver,
+                               double& pile_mass) {
   std::vector<Vec3> x;
   std::vector<double> r;
+  pile_mass = 0.0;
   const double vmax = cfg.real("pile", "settled_speed");
   const double base = cfg.real("pile", "base_z");
   const dem::GatheredParticles P = dem::gather_owned(solver, 0);
@@ -57,21 +59,23 @@ dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& sol
     if ((P.flags[i] & dem::kFixed) || norm(P.v[i]) > vmax || P.x[i].z < base) continue;
     x.push_back(P.x[i]);
     r.push_back(P.radius[i]);
+    pile_mass += P.mass[i];
   }
   return dem::repose_angle(x, r, base, static_cast<int>(cfg.real("pile", "sectors")),
                            cfg.real("pile", "fit_low"), cfg.real("pile", "fit_high"));
 }
 
 // The scalar part of a result from rank 0 to every rank.
-void broadcast_scalars(dem::ReposeResult& r, MPI_Comm comm) {
-  double v[7] = {r.angle_deg,
+void broadcast_scalars(dem::ReposeResult& r, double& pile_mass, MPI_Comm comm) {
+  double v[8] = {r.angle_deg,
                  r.std_deg,
                  r.stderr_deg,
                  r.base_radius,
                  r.apex.z,
                  r.valid ? 1.0 : 0.0,
-                 static_cast<double>(r.particles)};
-  MPI_Bcast(v, 7, MPI_DOUBLE, 0, comm);
+                 static_cast<double>(r.particles),
+                 pile_mass};
+  MPI_Bcast(v, 8, MPI_DOUBLE, 0, comm);
   r.angle_deg = v[0];
   r.std_deg = v[1];
   r.stderr_deg = v[2];
@@ -79,6 +83,7 @@ void broadcast_scalars(dem::ReposeResult& r, MPI_Comm comm) {
   r.apex.z = v[4];
   r.valid = v[5] != 0.0;
   r.particles = static_cast<int>(v[6]);
+  pile_mass = v[7];
   int n = static_cast<int>(r.sector_deg.size());
   MPI_Bcast(&n, 1, MPI_INT, 0, comm);
   r.sector_deg.resize(static_cast<std::size_t>(n));
@@ -93,13 +98,15 @@ PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
 
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
-  const dem::ReposeResult pile = measure_pile(cfg, *setup.solver);
+  double pile_mass = 0.0;
+  const dem::ReposeResult pile = measure_pile(cfg, *setup.solver, pile_mass);
   summary.set("repose.valid", pile.valid);
   summary.set("repose.angle_deg", pile.angle_deg);
   summary.set("repose.std_deg", pile.std_deg);
   summary.set("repose.stderr_deg", pile.stderr_deg);
   summary.set("repose.sector_angles_deg", pile.sector_deg);
   summary.set("repose.particles_in_pile", pile.particles);
+  summary.set("repose.pile_mass_kg", pile_mass);
   summary.set("repose.apex_height_m", pile.apex.z - cfg.real("pile", "base_z"));
   summary.set("repose.base_radius_m", pile.base_radius);
   if (rank == 0) {
@@ -120,8 +127,8 @@ PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
       std::printf("pstac: results in %s\n", dir.root().c_str());
     }
   }
-  PileOutcome out{pile, run.wall_seconds, dir.root().string()};
-  broadcast_scalars(out.repose, ctx.comm);
+  PileOutcome out{pile, pile_mass, run.wall_seconds, dir.root().string()};
+  broadcast_scalars(out.repose, out.pile_mass, ctx.comm);
   return out;
 }
 

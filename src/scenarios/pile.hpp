@@ -16,6 +16,7 @@ int pile_run(const config::Config& cfg, const RunContext& ctx);
 // deciding on it takes the same branch everywhere.
 struct PileOutcome {
   dem::ReposeResult repose;
+  double pile_mass = 0.0; // mass of the particles in the pile (settled, above the base, free)
   double wall_seconds = 0.0;
   std::string dir;
 };

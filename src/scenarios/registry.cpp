@@ -17,6 +17,9 @@ const std::vector<OutputSpec>& pile_outputs() {
       {"repose_angle", Dim::Angle, "angle of repose, mean of the sector fits"},
       {"repose_spread", Dim::Angle, "spread of the sector angles"},
       {"pile_height", Dim::Length, "apex height above the base"},
+      {"pile_mass", Dim::Mass,
+       "mass of the pile (settled particles above the base): what a fixed-base test weighs"},
+      {"pile_particles", Dim::None, "number of particles in the pile"},
   };
   return list;
 }
@@ -29,6 +32,8 @@ Outputs pile_measure(const config::Config& cfg, const RunContext& ctx) {
   out["repose_angle"] = o.repose.valid ? o.repose.angle_deg * deg : nan;
   out["repose_spread"] = o.repose.valid ? o.repose.std_deg * deg : nan;
   out["pile_height"] = o.repose.valid ? o.repose.apex.z - cfg.real("pile", "base_z") : nan;
+  out["pile_mass"] = o.pile_mass;
+  out["pile_particles"] = o.repose.particles;
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/units.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <sstream>
 
@@ -81,20 +82,46 @@ void check_unit(const io::MeasuredColumn& col, config::Dim dim, const std::strin
 
 } // namespace
 
+std::string condition_override(const ConditionBinding& c, double column_value) {
+  return fmt::format("{}={:.17g}", c.key, c.factor * column_value);
+}
+
 std::vector<std::string> BoundData::row_overrides(std::size_t row) const {
   std::vector<std::string> ov;
-  for (const auto& c : conditions)
-    ov.push_back(fmt::format("{}={:.17g}", c.key, data.rows[row][c.index]));
+  for (const auto& c : conditions) ov.push_back(condition_override(c, data.rows[row][c.index]));
   return ov;
 }
+
+namespace {
+
+// "section.key*2.5" -> key and factor (1 without '*'); the factor must be a positive number.
+std::pair<std::string, double> split_factor(const std::string& target, const std::string& where) {
+  const auto star = target.find('*');
+  if (star == std::string::npos) return {target, 1.0};
+  const std::string key = trim_text(target.substr(0, star));
+  const std::string f = trim_text(target.substr(star + 1));
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(f, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != f.size() || f.empty() || !(v > 0.0) || !std::isfinite(v))
+    throw InputError(where + ": '" + target + "': the factor after '*' must be a positive number");
+  return {key, v};
+}
+
+} // namespace
 
 std::vector<ConditionBinding> bind_conditions(const io::MeasuredData& data,
                                               const std::string& conditions,
                                               const std::string& scenario,
                                               const std::string& where) {
   std::vector<ConditionBinding> out;
-  for (const auto& [col, key] : parse_pairs(conditions, where + " conditions")) {
-    ConditionBinding c{col, column_index(data, col), key};
+  for (const auto& [col, target] : parse_pairs(conditions, where + " conditions")) {
+    const auto [key, factor] = split_factor(target, where + " conditions");
+    ConditionBinding c{col, column_index(data, col), key, factor};
     if (c.index < 0)
       throw InputError(fmt::format("{} conditions: the measured file {} has no column '{}' "
                                    "(columns: {})",
@@ -103,6 +130,9 @@ std::vector<ConditionBinding> bind_conditions(const io::MeasuredData& data,
     if (k.type != config::Type::Real)
       throw InputError(where + " conditions: key '" + key + "' is not a real number");
     check_unit(data.columns[c.index], k.dim, "key '" + key + "'", where + " conditions");
+    for (const auto& o : out)
+      if (o.key == key)
+        throw InputError(where + " conditions: key '" + key + "' is set by two conditions");
     out.push_back(c);
   }
   return out;

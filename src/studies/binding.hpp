@@ -15,7 +15,11 @@ struct ConditionBinding {
   std::string column; // condition column of the measured file
   int index = -1;     // its index in MeasuredData::columns
   std::string key;    // "impact.angle": the config key it sets (SI value)
+  double factor = 1;  // the key is set to factor * the column's value ("COL:key*2.5")
 };
+
+// "key=value" (factor applied, SI, full precision) for one condition at a column value.
+std::string condition_override(const ConditionBinding& c, double column_value);
 
 struct CompareBinding {
   std::string column; // measured column
@@ -58,6 +62,8 @@ const config::KeySpec& require_key(const std::string& scenario, const std::strin
 
 // "COLUMN:section.key, ..." against the file's columns and the scenario's schema: the column
 // must exist, the key be a real number of `scenario` and the column's unit of the key's kind.
+// A column may set several keys, each scaled by a positive factor ("d:insert.bed.diameter,
+// d:insert.sheet.radius*10" keeps a geometry similar as the bead size changes).
 std::vector<ConditionBinding> bind_conditions(const io::MeasuredData& data,
                                               const std::string& conditions,
                                               const std::string& scenario,

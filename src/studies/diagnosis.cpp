@@ -19,6 +19,7 @@
 #include "studies/diagnosis_report.hpp"
 #include "studies/diagnosis_stages.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,8 +39,10 @@ json data_json(const Study& st) {
       cols.push_back(
           {{"column", c.column}, {"output", c.output}, {"unit", d.data.columns[c.index].unit}});
     for (const auto& c : d.conditions)
-      conds.push_back(
-          {{"column", c.column}, {"key", c.key}, {"unit", d.data.columns[c.index].unit}});
+      conds.push_back({{"column", c.column},
+                       {"key", c.key},
+                       {"factor", c.factor},
+                       {"unit", d.data.columns[c.index].unit}});
     list.push_back({{"name", d.name},
                     {"file", d.data.source_file},
                     {"config", d.config_path},
@@ -70,9 +73,50 @@ std::vector<std::size_t> confounded_with(const Study& st, std::size_t best) {
   return with;
 }
 
+// Nothing held out: no cause can be named; the candidates that can meet the data are listed
+// with their strengths, best fit first.
+void list_explanations(const Study& st, json& doc) {
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < st.in.cands.size(); ++k)
+    if (st.fits[k].ok) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](auto a, auto b) { return st.fits[a].chi2 < st.fits[b].chi2; });
+  std::vector<std::string> meet, fail;
+  json list = json::array();
+  for (std::size_t k : order) {
+    const Candidate& c = st.in.cands[k];
+    const Fit& f = st.fits[k];
+    const json& fj = doc["candidates"][k]["fit"];
+    const bool ok = fj.value("meets_data", false);
+    std::string text = c.name;
+    if (c.has_strength)
+      text +=
+          fmt::format(" (strength {:.4g}, interval {:.4g} to {:.4g}", f.model.strength, f.lo, f.hi);
+    else
+      text += " (switched on";
+    text += fmt::format(", chi2 {:.3g})", f.chi2);
+    (ok ? meet : fail).push_back(text);
+    list.push_back({{"candidate", c.name}, {"meets_data", ok}, {"chi2_train", f.chi2}});
+  }
+  doc["answer"] = "cannot_decide";
+  doc["cause"] = nullptr;
+  doc["explanations"] = list;
+  doc["summary"] = fmt::format(
+      "cannot decide, because no measurement is held out ([diagnose] holdout = 0, {} points); "
+      "the avatar's misfit is chi2/dof = {:.3g} (p = {:.2g}); candidates that meet the "
+      "measurements: {}; candidates that do not: {}",
+      st.pts.size(), st.chi2_all / st.dof, st.p_misfit,
+      meet.empty() ? "none" : fmt::format("{}", fmt::join(meet, "; ")),
+      fail.empty() ? "none" : fmt::format("{}", fmt::join(fail, "; ")));
+}
+
 // Fills answer, cause and summary; returns the best accepted candidate (cands.size(): none).
 std::size_t decide(Study& st, json& doc) {
   const std::size_t n = st.in.cands.size();
+  if (st.held.empty()) {
+    list_explanations(st, doc);
+    return n;
+  }
   std::size_t best = n;
   for (std::size_t k = 0; k < n; ++k)
     if (st.accepted[k] && (best == n || st.heldout_gain[k] > st.heldout_gain[best])) best = k;
@@ -214,9 +258,11 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   if (named) doc["extended_avatar"] = avatar.string();
   // No extension: an avatar file left by an earlier run of this study would mislead.
   if (!named && st.root) std::filesystem::remove(avatar);
-  const double before = sum_squares(st.r_av_held) / st.held.size();
-  doc["heldout"] = {{"mean_sq_before", before},
-                    {"mean_sq_after", named ? before - st.heldout_gain[best] : before}};
+  if (!st.held.empty()) {
+    const double before = sum_squares(st.r_av_held) / st.held.size();
+    doc["heldout"] = {{"mean_sq_before", before},
+                      {"mean_sq_after", named ? before - st.heldout_gain[best] : before}};
+  }
   return finish(0);
 }
 

@@ -23,8 +23,10 @@ config::Schema make_diagnosis_schema() {
                   "Avatar parameters refitted with every model: 'KEY LO HI, ...' (units allowed)."),
       config::key("holdout", Type::Real, Dim::None, "0.3",
                   "Fraction of each data set's rows held out of every fit (spread over the range "
-                  "of its first condition).",
-                  0.05, 0.8),
+                  "of its first condition). 0: nothing held out (too few measurements): the "
+                  "candidates are fitted to all points and listed as meeting the data or not, "
+                  "and no cause is named.",
+                  0.0, 0.8),
       config::key("seed", Type::Integer, Dim::None, "1", "Seed of the held-out split.", 0, 1e18),
       config::key("significance", Type::Real, Dim::None, "0.05",
                   "Level of the misfit, screening and pattern tests.", 1e-6, 0.5),
@@ -92,7 +94,8 @@ config::Schema make_diagnosis_schema() {
       config::key("switch", Type::String, Dim::None, "",
                   "Overrides that turn it on: 'section.key=value, ...'."),
       config::key("parameter", Type::String, Dim::None, "",
-                  "Key its strength sets (empty: a switch without strength)."),
+                  "Key its strength sets (empty: a switch without strength); more keys, "
+                  "comma-separated, take the same value (e.g. both contact pairs)."),
       config::choice("map", {"identity", "inverse"}, "identity",
                      "The key gets the strength (identity) or 1/strength (inverse)."),
       config::key("range", Type::String, Dim::None, "", "Strength range 'LO, HI' (units allowed)."),
@@ -168,7 +171,8 @@ Candidate parse_candidate(const config::Config& cfg, const std::string& name,
       require_key(d.scenario, trim_text(sw.substr(0, eq)), where_of(cfg, s, "switch"));
     c.switches.push_back(trim_text(sw.substr(0, eq)) + "=" + trim_text(sw.substr(eq + 1)));
   }
-  const std::string param = cfg.string(s, "parameter");
+  const std::vector<std::string> params = split_list(cfg.string(s, "parameter"));
+  const std::string param = params.empty() ? std::string() : params[0];
   if (param.empty()) {
     if (c.switches.empty())
       throw InputError(where_of(cfg, s, "switch") + ": a candidate needs a switch or a parameter");
@@ -179,6 +183,16 @@ Candidate parse_candidate(const config::Config& cfg, const std::string& name,
   c.strength.inverse = cfg.string(s, "map") == "inverse";
   const config::KeySpec* spec = nullptr;
   for (const auto& d : data) spec = &require_key(d.scenario, param, where_of(cfg, s, "parameter"));
+  // Further keys take the same value: the same kind of number as the first.
+  for (std::size_t i = 1; i < params.size(); ++i) {
+    for (const auto& d : data) {
+      const config::KeySpec& k = require_key(d.scenario, params[i], where_of(cfg, s, "parameter"));
+      if (k.dim != spec->dim || k.type != spec->type)
+        throw InputError(where_of(cfg, s, "parameter") + ": '" + params[i] +
+                         "' is not the same kind of value as '" + param + "'");
+    }
+    c.also_keys.push_back(params[i]);
+  }
   const Dim dim = c.strength.inverse ? Dim::None : spec->dim;
   if (c.strength.inverse && spec->dim != Dim::None)
     throw InputError(where_of(cfg, s, "map") + ": map = inverse needs a plain-number key");

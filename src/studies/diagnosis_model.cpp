@@ -16,7 +16,14 @@ std::string FitParam::override_for(double value) const {
 std::vector<std::string> Candidate::overrides(double s) const {
   if (has_strength && s == nesting) return {};
   std::vector<std::string> ov = switches;
-  if (has_strength) ov.push_back(strength.override_for(s));
+  if (has_strength) {
+    ov.push_back(strength.override_for(s));
+    for (const std::string& k : also_keys) {
+      FitParam p = strength;
+      p.key = k;
+      ov.push_back(p.override_for(s));
+    }
+  }
   return ov;
 }
 

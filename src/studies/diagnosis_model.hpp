@@ -29,6 +29,7 @@ struct Candidate {
   std::vector<std::string> switches; // "section.key=value"
   bool has_strength = false;
   FitParam strength;
+  std::vector<std::string> also_keys; // further keys set to the strength's value (both pairs)
   double nesting = 0.0;
   // Overrides at strength s (none at the nesting value).
   std::vector<std::string> overrides(double s) const;

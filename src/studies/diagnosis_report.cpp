@@ -103,6 +103,12 @@ std::string diagnosis_markdown(const json& doc) {
         ": " + c["screen"].value("message", std::string());
     if (c.contains("fit") && c["fit"].contains("message"))
       md += "; " + c["fit"]["message"].get<std::string>();
+    if (c.contains("fit") && c["fit"].contains("meets_data"))
+      md += fmt::format("; {} the measurements (training chi2 = {}, p = {} on {} degrees of "
+                        "freedom)",
+                        c["fit"]["meets_data"].get<bool>() ? "meets" : "does not meet",
+                        get(c["fit"], "chi2_train"), get(c["fit"], "meets_data_p"),
+                        get(c["fit"], "meets_data_dof"));
     if (c.contains("fit") && c["fit"].contains("params")) {
       md += "; refitted avatar parameters:";
       for (const auto& [k, v] : c["fit"]["params"].items()) md += " " + k + " = " + num(v);

@@ -109,7 +109,8 @@ std::vector<Point> subset(const std::vector<Point>& pts, bool held) {
 std::string conditions_text(const BoundData& d, std::size_t row) {
   std::string s;
   for (const auto& c : d.conditions)
-    s += fmt::format("{}{}={:.6g}", s.empty() ? "" : ";", c.key, d.data.rows[row][c.index]);
+    s += fmt::format("{}{}={:.6g}", s.empty() ? "" : ";", c.key,
+                     c.factor * d.data.rows[row][c.index]);
   return s;
 }
 
@@ -356,34 +357,48 @@ json separating_measurement(Study& st, const Fit& fa, const Fit& fb) {
     // Probes: each measured condition beyond its range, then the extra keys, the other
     // conditions at the middle row's values.
     struct Probe {
-      std::string key, label;
-      double value;
+      std::string key, label; // key: an extra probe key; empty for a measured condition column
+      int column;             // the measured condition column probed (-1: an extra key)
+      double value;           // the column's value (conditions) or the key's value (SI)
     };
     std::vector<Probe> probes;
-    auto add_range = [&](const std::string& key, const std::string& label, double lo, double hi) {
+    auto add_range = [&](const std::string& key, const std::string& label, int column, double lo,
+                         double hi) {
       for (int k = 0; k < st.in.probe_points; ++k)
-        probes.push_back({key, label, lo + (hi - lo) * k / std::max(1, st.in.probe_points - 1)});
+        probes.push_back(
+            {key, label, column, lo + (hi - lo) * k / std::max(1, st.in.probe_points - 1)});
     };
+    std::vector<int> probed;
     for (const auto& c : bd.conditions) {
+      if (std::find(probed.begin(), probed.end(), c.index) != probed.end()) continue;
+      probed.push_back(c.index);
       double lo = INFINITY, hi = -INFINITY;
       for (const auto& row : bd.data.rows) {
         lo = std::min(lo, row[c.index]);
         hi = std::max(hi, row[c.index]);
       }
       const double span = hi > lo ? hi - lo : std::max(std::fabs(lo), 1e-12);
-      const config::KeySpec& k = require_key(bd.scenario, c.key, "probe");
-      add_range(c.key, c.column, std::max(k.min, lo - st.in.probe_extend * span),
-                std::min(k.max, hi + st.in.probe_extend * span));
+      // Within every key the column sets (each scaled by its factor).
+      double kmin = -INFINITY, kmax = INFINITY;
+      for (const auto& o : bd.conditions)
+        if (o.index == c.index) {
+          const config::KeySpec& k = require_key(bd.scenario, o.key, "probe");
+          kmin = std::max(kmin, k.min / o.factor);
+          kmax = std::min(kmax, k.max / o.factor);
+        }
+      add_range("", c.column, c.index, std::max(kmin, lo - st.in.probe_extend * span),
+                std::min(kmax, hi + st.in.probe_extend * span));
     }
-    for (const auto& e : st.in.probe) add_range(e.key, e.key, e.lo, e.hi);
+    for (const auto& e : st.in.probe) add_range(e.key, e.key, -1, e.lo, e.hi);
     const std::size_t mid = bd.rows() / 2;
     std::vector<std::vector<std::string>> conditions;
     for (const Probe& pr : probes) {
       std::vector<std::string> cond;
       for (const auto& c : bd.conditions)
         if (c.key != pr.key)
-          cond.push_back(fmt::format("{}={:.17g}", c.key, bd.data.rows[mid][c.index]));
-      cond.push_back(fmt::format("{}={:.17g}", pr.key, pr.value));
+          cond.push_back(
+              condition_override(c, c.index == pr.column ? pr.value : bd.data.rows[mid][c.index]));
+      if (pr.column < 0) cond.push_back(fmt::format("{}={:.17g}", pr.key, pr.value));
       conditions.push_back(cond);
     }
     // One farm call for every model at every probe.
@@ -445,6 +460,14 @@ void split_points(Study& st, std::uint64_t seed, const std::string& where) {
   st.train = subset(st.pts, false);
   st.held = subset(st.pts, true);
   const std::size_t n_fit = st.in.phi.size() + 1;
+  if (st.in.holdout == 0.0) {
+    // Nothing held out: the fits need as many points as parameters (avatar's and strength).
+    if (st.train.size() < n_fit)
+      throw InputError(fmt::format("{}: cannot decide, because there are {} points and a "
+                                   "candidate's fit has {} parameters",
+                                   where, st.train.size(), n_fit));
+    return;
+  }
   if (st.held.size() < 3 || st.train.size() < n_fit + 2)
     throw InputError(fmt::format("{}: cannot decide, because there are too few measurements to "
                                  "hold any out: {} points ({} training, {} held out); the fits "
@@ -559,6 +582,20 @@ void judge_one(Study& st, std::size_t k, json& j) {
   j["criteria"] = {{"heldout_gain", c_held}, {"bic", c_bic}, {"interval_excludes_nesting", c_nest}};
 }
 
+// Without held-out points (holdout = 0) a candidate can only be said to meet the data or not:
+// its training chi2 against the chi-square of max(1, n - p) degrees of freedom at the
+// significance level (p counts the avatar's parameters and the strength).
+void meets_data(Study& st, std::size_t k, json& j) {
+  const Fit& f = st.fits[k];
+  const double n_par =
+      static_cast<double>(st.in.phi.size() + (st.in.cands[k].has_strength ? 1 : 0));
+  const double dof = std::max(1.0, static_cast<double>(st.train.size()) - n_par);
+  const double p = chi2_p_value(f.chi2, dof);
+  j["fit"]["meets_data"] = p >= st.in.alpha;
+  j["fit"]["meets_data_dof"] = dof;
+  j["fit"]["meets_data_p"] = p;
+}
+
 } // namespace
 
 json judge_candidates(Study& st) {
@@ -576,10 +613,15 @@ json judge_candidates(Study& st) {
       st.fits[k] = refit(st, c, st.screens[k], st.av_model, st.av.chi2, st.bic_av, st.in.confidence,
                          st.in.interval);
       j["fit"] = st.fits[k].j;
-      if (st.fits[k].ok) judge_one(st, k, j);
+      if (st.fits[k].ok && !st.held.empty()) judge_one(st, k, j);
+      if (st.fits[k].ok && st.held.empty()) meets_data(st, k, j);
+      const char* verdict = st.held.empty() ? (j["fit"].value("meets_data", false)
+                                                   ? "meets the data (nothing held out to judge)"
+                                                   : "does not meet the data")
+                                            : "rejected by the held-out data, BIC or its interval";
       st.say(fmt::format("fit {}: {}", c.name,
                          st.accepted[k]  ? "accepted"
-                         : st.fits[k].ok ? "rejected by the held-out data, BIC or its interval"
+                         : st.fits[k].ok ? verdict
                                          : j["fit"].value("message", "failed")));
     }
     j["accepted"] = st.accepted[k];

@@ -10,6 +10,7 @@
 #include "studies/misfit_stats.hpp"
 #include "studies/run_farm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
@@ -138,7 +139,7 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
     for (int r = 0; r < reps; ++r) {
       FarmJob j{config_path, base.scenario(), {}};
       for (const auto& c : conds)
-        j.overrides.push_back(fmt::format("{}={:.17g}", c.key, plan.rows[row][c.index]));
+        j.overrides.push_back(condition_override(c, plan.rows[row][c.index]));
       j.overrides.insert(j.overrides.end(), hidden.begin(), hidden.end());
       if (!rep_key.empty()) j.overrides.push_back(fmt::format("{}={}", rep_key, 1001 + r));
       jobs.push_back(j);
@@ -153,9 +154,14 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
                       config_path);
   text += fmt::format(
       "# replicates: {}\n# uncertainty: one standard deviation of the added noise\n", reps);
-  std::string header;
+  // Each condition column once (a column may set several keys).
+  std::vector<int> cols;
   for (const auto& c : conds)
-    header += (header.empty() ? "" : ", ") + c.column + " [" + plan.columns[c.index].unit + "]";
+    if (std::find(cols.begin(), cols.end(), c.index) == cols.end()) cols.push_back(c.index);
+  std::string header;
+  for (int i : cols)
+    header +=
+        (header.empty() ? "" : ", ") + plan.columns[i].name + " [" + plan.columns[i].unit + "]";
   for (const auto& o : outs)
     header += (header.empty() ? "" : ", ") +
               fmt::format("{} [{}], {}_u [{}]", o.column, o.unit, o.column, o.unit);
@@ -167,9 +173,9 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
   nlohmann::json clean = nlohmann::json::array();
   for (std::size_t row = 0; row < plan.rows.size(); ++row) {
     std::string line;
-    for (const auto& c : conds)
+    for (int i : cols)
       line += (line.empty() ? "" : ", ") +
-              fmt::format("{:.10g}", plan.rows[row][c.index] / plan.columns[c.index].to_si);
+              fmt::format("{:.10g}", plan.rows[row][i] / plan.columns[i].to_si);
     nlohmann::json crow = nlohmann::json::object();
     for (const auto& o : outs) {
       std::vector<double> v;

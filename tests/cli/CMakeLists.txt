@@ -85,4 +85,11 @@ if(TARGET pstac)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/diagnose_example)
   set_tests_properties("cli/diagnose_example" PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # With nothing held out the diagnosis lists what meets the data and names no cause.
+  add_test(NAME "cli/diagnose_no_holdout"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnose_no_holdout.sh
+                   $<TARGET_FILE:pstac> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/diagnose_no_holdout)
+  set_tests_properties("cli/diagnose_no_holdout" PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endif()
