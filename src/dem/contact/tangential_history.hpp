@@ -21,9 +21,12 @@ PSTAC_HD double mindlin_stiffness(const PairParams& p, double r_eq, double overl
 //      or revolved since the last step);
 //   2. ξ += v_t dt (v_t: tangential velocity of the contact point);
 //   3. Ft = -kt ξ - γt v_t;
-//   4. if |Ft| > limit (= μ|Fn|) the contact slides: Ft is scaled back onto the limit and ξ
-//      is reset to what the spring must hold for spring + dashpot to give that force,
-//      ξ = -(Ft + γt v_t)/kt, so that sticking resumes smoothly from the limit.
+//   4. if |Ft| > limit (= μ|Fn|) the contact slides: Ft is scaled back onto the limit and the
+//      spring alone carries it, ξ = -Ft/kt (the dashpot is off while sliding), so the spring
+//      force never exceeds the limit. Resetting ξ to -(Ft + γt v_t)/kt instead (spring plus
+//      dashpot giving the limit) stores a spring of size (γt|v_t| - limit)/kt pointing the
+//      wrong way whenever the dashpot alone passes the limit; with Mindlin's kt ∝ sqrt(δ) at
+//      first touch that spring grows as dt^-1/4 and the impact never converges in dt.
 // This is the total-displacement form: with Mindlin's kt ∝ sqrt(δ) a stored ξ loses force
 // as δ shrinks, which is the usual simplification of Mindlin–Deresiewicz's loading-history
 // rules (no separate loading/unloading branches).
@@ -36,7 +39,7 @@ PSTAC_HD TangentialResult tangential_history(double kt, double gt, double limit,
   const double f2 = norm2(ft);
   if (f2 <= limit * limit) return {ft, false};
   ft *= limit / sqrt(f2);
-  xi = kt > 0.0 ? (ft + v_t * gt) * (-1.0 / kt) : Vec3{};
+  xi = kt > 0.0 ? ft * (-1.0 / kt) : Vec3{};
   return {ft, true};
 }
 

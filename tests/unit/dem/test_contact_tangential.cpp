@@ -60,7 +60,7 @@ TEST_CASE("history spring sticks, then slides at mu |Fn| with a rescaled spring"
   CHECK(back.force.x == Approx(-limit + kt * 1e-9).epsilon(1e-12));
 }
 
-TEST_CASE("history with a dashpot: slide keeps spring + dashpot on the limit", "[contact]") {
+TEST_CASE("history with a dashpot: sliding, the spring alone holds the limit", "[contact]") {
   PairParams p = linear_history(0.3);
   p.restitution = 0.5;
   p.gt_ratio = 1.0;
@@ -75,8 +75,17 @@ TEST_CASE("history with a dashpot: slide keeps spring + dashpot on the limit", "
   CHECK(out.sliding);
   CHECK(out.force.y == Approx(-limit).epsilon(1e-13));
   const double kt = 2.0 / 7.0 * 1000.0;
-  // Spring + dashpot reproduce the limited force.
-  CHECK(-kt * h.tangential.y - beta * 2.0 == Approx(-limit).epsilon(1e-12));
+  // Here the dashpot alone passes the limit (beta |v_t| > limit). The spring is reset to carry
+  // the limited force by itself, so it never holds more than the limit and points against the
+  // slip; spring + dashpot would have stored (beta |v_t| - limit)/kt the wrong way round.
+  REQUIRE(beta * 2.0 > limit);
+  CHECK(-kt * h.tangential.y == Approx(-limit).epsilon(1e-12));
+  // A slow reversal sticks at once: the force falls from the limit by the spring's and the
+  // dashpot's share, so it starts from the limit, not from beyond it.
+  const double back = -1e-3;
+  const ContactOutput stick = contact_force(p, wall_input(overlap, {0, back, 0}, dt), h);
+  CHECK_FALSE(stick.sliding);
+  CHECK(stick.force.y == Approx(-limit - kt * back * dt - beta * back).epsilon(1e-12));
 }
 
 TEST_CASE("history spring turns with the contact normal, keeping its length", "[contact]") {
