@@ -12,6 +12,7 @@
 #include "parallel/partition.hpp"
 #include "scenarios/dem_device.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -122,8 +123,12 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   const std::filesystem::path checkpoint = dir.root() / "checkpoint.h5";
 
   // A fresh solver runs `duration`; one that already ran (a scenario's later phase) runs
-  // `duration` more; a restart runs to `duration` counted from the original start.
-  const long end_step = restart.empty() ? solver.steps + total_steps : total_steps;
+  // `duration` more; a restart runs to t = `duration` counted from the original start. The
+  // end is a time: a restart with another time step counts its remaining steps at its own
+  // step from the checkpoint's time (not from the checkpoint's step count).
+  const long remaining =
+      std::max(0L, static_cast<long>(std::ceil((duration - solver.time) / dt - 1e-9)));
+  const long end_step = solver.steps + (restart.empty() ? total_steps : remaining);
   const double end_time = restart.empty() ? solver.time + duration : duration;
   Progress progress(root && !ctx.quiet, end_time, cfg.real("output", "progress_interval"));
   if (restart.empty()) solver.insert_due();
