@@ -49,8 +49,18 @@ def as_si(v):
     return np.asarray(v, dtype=float)
 
 
+# Size of one unit of the measured file in SI, for the units shown as the file gives them.
+TO_SI = {"mm": 1e-3, "um": 1e-6, "ms": 1e-3, "us": 1e-6, "g": 1e-3, "mN": 1e-3, "mJ": 1e-3,
+         "mm/s": 1e-3, "deg": math.pi / 180.0, "kPa": 1e3, "N mm": 1e-3, "mN m": 1e-3}
+
+
 def display(name, file_unit):
-    """(conversion from SI, unit label) for a column or condition called `name`."""
+    """(conversion from SI, unit label) for a column or condition called `name`: the file's own
+    unit where it is a plain multiple of SI, else SI (angles in degrees, times in µs)."""
+    if file_unit in TO_SI:
+        f = TO_SI[file_unit]
+        return (lambda v: np.asarray(v, dtype=float) / f), file_unit.replace("um", "µm").replace(
+            "us", "µs")
     if "angle" in name:
         return rad_to_deg, "deg"
     if "time" in name:

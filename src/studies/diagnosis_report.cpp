@@ -42,9 +42,11 @@ std::string diagnosis_markdown(const json& doc) {
     for (const auto& c : d["compare"])
       cmp += (cmp.empty() ? "" : ", ") + c["column"].get<std::string>() + " → " +
              c["output"].get<std::string>();
-    for (const auto& c : d["conditions"])
+    for (const auto& c : d["conditions"]) {
+      const double f = c.value("factor", 1.0);
       cond += (cond.empty() ? "" : ", ") + c["column"].get<std::string>() + " → " +
-              c["key"].get<std::string>();
+              c["key"].get<std::string>() + (f != 1.0 ? fmt::format(" × {:.4g}", f) : "");
+    }
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", num(d["name"]), num(d["scenario"]),
                       num(d["rows"]), cmp, cond, num(d["replicates"]), num(d["source"]));
   }
@@ -60,6 +62,7 @@ std::string diagnosis_markdown(const json& doc) {
                       get(m["avatar_as_given"], "chi2"), get(m["avatar_as_given"], "chi2_per_dof"),
                       get(m["avatar_as_given"], "p_value"));
     md += "- Own parameters refitted on the training points:";
+    if (m["refit"].empty()) md += " none (`[diagnose] refit` is empty)";
     for (const auto& [k, v] : m["refit"].items()) md += " " + k + " = " + num(v);
     md += fmt::format("\n- chi2 = {} on {} degrees of freedom, chi2/dof = {}, p = {}: **{}**.\n",
                       get(m, "chi2"), get(m, "dof"), get(m, "chi2_per_dof"), get(m, "p_value"),
@@ -109,7 +112,7 @@ std::string diagnosis_markdown(const json& doc) {
                         c["fit"]["meets_data"].get<bool>() ? "meets" : "does not meet",
                         get(c["fit"], "chi2_train"), get(c["fit"], "meets_data_p"),
                         get(c["fit"], "meets_data_dof"));
-    if (c.contains("fit") && c["fit"].contains("params")) {
+    if (c.contains("fit") && c["fit"].contains("params") && !c["fit"]["params"].empty()) {
       md += "; refitted avatar parameters:";
       for (const auto& [k, v] : c["fit"]["params"].items()) md += " " + k + " = " + num(v);
     }

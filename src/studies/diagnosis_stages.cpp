@@ -121,7 +121,10 @@ json misfit_patterns(const Study& st, const std::vector<double>& r, double alpha
   for (std::size_t d = 0; d < st.in.data.size(); ++d) {
     const BoundData& bd = st.in.data[d];
     for (std::size_t c = 0; c < bd.compare.size(); ++c) {
+      std::vector<int> seen; // a column that sets several keys is one condition
       for (const auto& cond : bd.conditions) {
+        if (std::find(seen.begin(), seen.end(), cond.index) != seen.end()) continue;
+        seen.push_back(cond.index);
         std::vector<double> x, y, ay;
         double worst = 0, worst_at = 0, lo = INFINITY, hi = -INFINITY;
         for (std::size_t i = 0; i < st.pts.size(); ++i) {

@@ -153,7 +153,9 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
                       "noise seed kept apart in the truth file)\n",
                       config_path);
   text += fmt::format(
-      "# replicates: {}\n# uncertainty: one standard deviation of the added noise\n", reps);
+      "# replicates: {}\n# uncertainty: one standard deviation: the added noise and the standard "
+      "error of the replicates' mean combined\n",
+      reps);
   // Each condition column once (a column may set several keys).
   std::vector<int> cols;
   for (const auto& c : conds)
@@ -185,13 +187,16 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
           throw RunError(fmt::format("{}: the run of plan row {} failed", where, row + 1));
         v.push_back(fr.outputs.at(o.output));
       }
-      const double mean = mean_se(v).mean / o.to_si;
+      const MeanSe ms = mean_se(v);
+      const double mean = ms.mean / o.to_si, se = ms.se / o.to_si;
       if (!std::isfinite(mean))
         throw RunError(
             fmt::format("{}: output '{}' is undefined at plan row {}", where, o.output, row + 1));
       const double noisy = mean + o.sigma * gauss(rng);
       crow[o.column] = mean;
-      line += fmt::format(", {:.10g}, {:.6g}", noisy, o.sigma);
+      // The stated uncertainty is the whole scatter of the value: the added noise and, for a
+      // chaotic experiment, the replicates' own (what repeated measurements would show).
+      line += fmt::format(", {:.10g}, {:.6g}", noisy, std::sqrt(o.sigma * o.sigma + se * se));
     }
     clean.push_back(crow);
     text += line + "\n";

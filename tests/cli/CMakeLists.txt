@@ -85,6 +85,18 @@ if(TARGET pstac)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/diagnose_example)
   set_tests_properties("cli/diagnose_example" PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # The repose example's JKR case (piles: 8-20 minutes): ctest --preset long -R diagnose_repose.
+  add_test(NAME "long/diagnose_repose"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnose_repose.sh
+                   $<TARGET_FILE:pstac> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/diagnose_repose)
+  set_tests_properties("long/diagnose_repose" PROPERTIES LABELS long TIMEOUT 3600
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  # A restart with another time step ends at the requested time, not step count.
+  add_test(NAME "cli/restart_end_time"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_time.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/restart_end_time)
+  set_tests_properties("cli/restart_end_time" PROPERTIES LABELS unit TIMEOUT 300)
   # With nothing held out the diagnosis lists what meets the data and names no cause.
   add_test(NAME "cli/diagnose_no_holdout"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnose_no_holdout.sh
