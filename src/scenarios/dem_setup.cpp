@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
 #include <limits>
 
 namespace pstac::scenarios {
@@ -42,8 +44,9 @@ void add_dem_schema(config::Schema& schema) {
           "lightest pair.",
           0.0),
       key("timestep_fraction", Type::Real, Dim::None, "0.02",
-          "Fraction of the shortest collision time used as time step (1/50 by default).", 1e-6,
-          1.0),
+          "Fraction of the shortest collision time used as time step (1/50 by default; above "
+          "0.1 a warning, above 0.25 refused as unstable).",
+          1e-6, 0.25),
       key("gravity", Type::Vec3, Dim::Acceleration, "0, 0, -9.81", "Gravitational acceleration."),
       key("rotation", Type::Bool, Dim::None, "off",
           "Integrate particle rotation. off = translation only, the thesis model (its 'rolling "
@@ -315,6 +318,48 @@ double shortest_collision_time(const std::vector<dem::InsertSpec>& specs,
 
 } // namespace
 
+namespace {
+
+// Velocity Verlet on a linear contact is unstable above dt = 2/omega = 0.64 of the collision
+// time, and particles fly off well below it (0.63 lost 8 of 10); above a quarter the contact is
+// resolved by fewer than four steps. Refused above kMaxStepFraction, a warning above
+// kSafeStepFraction, and a step count that cannot be counted is refused too.
+constexpr double kMaxStepFraction = 0.25;
+constexpr double kSafeStepFraction = 0.1;
+constexpr double kMaxSteps = 1e15;
+
+void check_time_step(const config::Config& cfg, double dt, double collision_time, double duration,
+                     MPI_Comm comm) {
+  auto at = [&](const char* key) {
+    const auto& where = cfg.value("simulation", key).where;
+    return (where.file.empty() ? cfg.source_file() : where.file) +
+           (where.line > 0 ? ":" + std::to_string(where.line) : "") + ": [simulation] " + key;
+  };
+  const std::string step_at =
+      at(cfg.real("simulation", "timestep") > 0.0 ? "timestep" : "timestep_fraction");
+  const double fraction = dt / collision_time;
+  if (std::isfinite(collision_time) && fraction > kMaxStepFraction)
+    throw InputError(fmt::format("{}: the time step {:.4g} s is {:.3g} of the collision time "
+                                 "{:.4g} s; above {} a contact takes fewer than {} steps and the "
+                                 "integration is unstable (particles are lost): lower it",
+                                 step_at, dt, fraction, collision_time, kMaxStepFraction,
+                                 static_cast<int>(1.0 / kMaxStepFraction)));
+  if (!(duration / dt < kMaxSteps))
+    throw InputError(fmt::format("{}: {:.4g} s at a time step of {:.4g} s is {:.3g} steps, more "
+                                 "than a run can count ({:.0e})",
+                                 at("duration"), duration, dt, duration / dt, kMaxSteps));
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0 && std::isfinite(collision_time) && fraction > kSafeStepFraction)
+    std::fprintf(stderr,
+                 "pstac: warning: %s: the time step is %.3g of the collision time (above %.2g a "
+                 "contact takes fewer than %d steps; results may depend on it)\n",
+                 step_at.c_str(), fraction, kSafeStepFraction,
+                 static_cast<int>(1.0 / kSafeStepFraction));
+}
+
+} // namespace
+
 DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
                    const std::vector<std::string>& body_materials) {
   dem::MaterialTable mats = dem::build_material_table(cfg);
@@ -341,6 +386,7 @@ DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
     throw InputError(cfg.source_file() +
                      ": cannot derive a time step (no contact pair defined "
                      "for the inserted materials?); give [simulation] timestep");
+  check_time_step(cfg, st.dt, out.collision_time, out.duration, comm);
   st.gravity = cfg.vec3("simulation", "gravity");
   st.rotation = cfg.boolean("simulation", "rotation");
   double dmax = 0.0;
