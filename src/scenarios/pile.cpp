@@ -99,7 +99,17 @@ PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
   double pile_mass = 0.0;
-  const dem::ReposeResult pile = measure_pile(cfg, *setup.solver, pile_mass);
+  dem::ReposeResult pile = measure_pile(cfg, *setup.solver, pile_mass);
+  // A pile still being poured has no angle of repose yet.
+  long requested = 0, inserted = 0;
+  bool poured = true;
+  for (const auto& ins : setup.solver->inserters()) {
+    poured = poured && ins.finished();
+    requested += ins.requested();
+    inserted += ins.inserted();
+  }
+  if (!poured) pile.valid = false;
+  summary.set("repose.pour_finished", poured);
   summary.set("repose.valid", pile.valid);
   summary.set("repose.angle_deg", pile.angle_deg);
   summary.set("repose.std_deg", pile.std_deg);
@@ -117,7 +127,11 @@ PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
     profile.close();
     summary.write(dir.summary_json());
     if (!ctx.quiet) {
-      if (pile.valid)
+      if (!poured)
+        std::printf("pstac: the pour had not finished at the end of the run (%ld of %ld "
+                    "particles inserted): no angle of repose; run longer\n",
+                    inserted, requested);
+      else if (pile.valid)
         std::printf("pstac: angle of repose %.2f deg (sector spread %.2f deg, standard error "
                     "%.2f deg) from %d particles\n",
                     pile.angle_deg, pile.std_deg, pile.stderr_deg, pile.particles);

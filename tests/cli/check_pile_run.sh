@@ -35,6 +35,8 @@ s = json.load(open("run/summary.json"))
 assert s["scenario"] == "pile" and s["ranks"] == 2, s
 assert 0 < s["particles"] <= 200, s["particles"]
 assert "repose" in s and s["time_step_s"] > 0
+# 200 particles at 2000/s take 0.1 s to pour: at 0.06 s the pile is not a pile yet.
+assert s["repose"]["pour_finished"] is False and s["repose"]["valid"] is False, s["repose"]
 rows = list(csv.reader(open("run/timeseries.csv")))
 assert rows[0][0] == "time [s]" and rows[0][2] == "kinetic_energy [J]", rows[0]
 assert len(rows) > 5
