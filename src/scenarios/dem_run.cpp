@@ -19,6 +19,44 @@
 
 namespace pstac::scenarios {
 
+namespace {
+
+// The restart file ("" for none): it must exist and lie outside the run directory, which the
+// run would overwrite.
+std::string check_restart_source(const config::Config& cfg, const io::RunDirectory& dir) {
+  const std::string restart = cfg.string("restart", "from");
+  if (!restart.empty()) {
+    const std::string at = cfg.where("restart", "from") + " = " + restart;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(restart, ec))
+      throw CollectiveInputError(at + ": no such file");
+    if (std::filesystem::equivalent(std::filesystem::path(restart).parent_path(), dir.root(), ec))
+      throw CollectiveInputError(
+          at + " is in the run directory [output] dir = " + dir.root().string() +
+          ", which the restarted run would overwrite: give another [output] dir");
+  }
+  return restart;
+}
+
+// Columns of timeseries.csv: totals, then the force of every wall and the force and torque of
+// every mesh body.
+std::vector<io::Column> timeseries_columns(const config::Config& cfg, dem::Solver& solver) {
+  std::vector<io::Column> cols = {{"time", "s"},           {"particles", ""},
+                                  {"kinetic_energy", "J"}, {"rotational_energy", "J"},
+                                  {"max_speed", "m/s"},    {"lost", ""}};
+  for (const auto& name : cfg.instances("wall")) {
+    cols.push_back({"wall_" + name + "_fx", "N"});
+    cols.push_back({"wall_" + name + "_fy", "N"});
+    cols.push_back({"wall_" + name + "_fz", "N"});
+  }
+  for (const mesh::MeshBody* m : mesh::mesh_bodies(solver))
+    for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"})
+      cols.push_back({"mesh_" + m->name() + "_" + c, c[0] == 'f' ? "N" : "N m"});
+  return cols;
+}
+
+} // namespace
+
 DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup& setup,
                      const io::RunDirectory& dir, io::Summary& summary,
                      const std::function<void()>& after_step) {
@@ -28,20 +66,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   const bool root = rank == 0;
 
   // A restart is checked before anything is written: it must not overwrite its own source.
-  const std::string restart = cfg.string("restart", "from");
-  if (!restart.empty()) {
-    const auto& where = cfg.value("restart", "from").where;
-    const std::string at = (where.file.empty() ? cfg.source_file() : where.file) +
-                           (where.line > 0 ? ":" + std::to_string(where.line) : "") +
-                           ": [restart] from = " + restart;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(restart, ec))
-      throw CollectiveInputError(at + ": no such file");
-    if (std::filesystem::equivalent(std::filesystem::path(restart).parent_path(), dir.root(), ec))
-      throw CollectiveInputError(
-          at + " is in the run directory [output] dir = " + dir.root().string() +
-          ", which the restarted run would overwrite: give another [output] dir");
-  }
+  const std::string restart = check_restart_source(cfg, dir);
 
   const double duration = setup.duration;
   const double dt = solver.settings().dt;
@@ -59,18 +84,8 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                 cfg.scenario().c_str(), dt, dt / setup.collision_time, setup.collision_time,
                 total_steps, solver.time + duration, dir.root().c_str());
 
-  std::vector<io::Column> cols = {{"time", "s"},           {"particles", ""},
-                                  {"kinetic_energy", "J"}, {"rotational_energy", "J"},
-                                  {"max_speed", "m/s"},    {"lost", ""}};
-  for (const auto& name : cfg.instances("wall")) {
-    cols.push_back({"wall_" + name + "_fx", "N"});
-    cols.push_back({"wall_" + name + "_fy", "N"});
-    cols.push_back({"wall_" + name + "_fz", "N"});
-  }
+  const std::vector<io::Column> cols = timeseries_columns(cfg, solver);
   const std::vector<mesh::MeshBody*> meshes = mesh::mesh_bodies(solver);
-  for (const mesh::MeshBody* m : meshes)
-    for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"})
-      cols.push_back({"mesh_" + m->name() + "_" + c, c[0] == 'f' ? "N" : "N m"});
   std::unique_ptr<io::TimeSeriesWriter> series;
   if (root) series = std::make_unique<io::TimeSeriesWriter>(dir.timeseries_csv(), cols);
   io::SnapshotWriter snapshots(dir, ctx.comm);

@@ -330,13 +330,8 @@ constexpr double kMaxSteps = 1e15;
 
 void check_time_step(const config::Config& cfg, double dt, double collision_time, double duration,
                      MPI_Comm comm) {
-  auto at = [&](const char* key) {
-    const auto& where = cfg.value("simulation", key).where;
-    return (where.file.empty() ? cfg.source_file() : where.file) +
-           (where.line > 0 ? ":" + std::to_string(where.line) : "") + ": [simulation] " + key;
-  };
-  const std::string step_at =
-      at(cfg.real("simulation", "timestep") > 0.0 ? "timestep" : "timestep_fraction");
+  const std::string step_at = cfg.where(
+      "simulation", cfg.real("simulation", "timestep") > 0.0 ? "timestep" : "timestep_fraction");
   const double fraction = dt / collision_time;
   if (std::isfinite(collision_time) && fraction > kMaxStepFraction)
     throw InputError(fmt::format("{}: the time step {:.4g} s is {:.3g} of the collision time "
@@ -347,7 +342,8 @@ void check_time_step(const config::Config& cfg, double dt, double collision_time
   if (!(duration / dt < kMaxSteps))
     throw InputError(fmt::format("{}: {:.4g} s at a time step of {:.4g} s is {:.3g} steps, more "
                                  "than a run can count ({:.0e})",
-                                 at("duration"), duration, dt, duration / dt, kMaxSteps));
+                                 cfg.where("simulation", "duration"), duration, dt, duration / dt,
+                                 kMaxSteps));
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   if (rank == 0 && std::isfinite(collision_time) && fraction > kSafeStepFraction)

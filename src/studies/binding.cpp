@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/units.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <sstream>
@@ -81,6 +82,15 @@ void check_unit(const io::MeasuredColumn& col, config::Dim dim, const std::strin
 }
 
 } // namespace
+
+std::vector<const ConditionBinding*>
+distinct_conditions(const std::vector<ConditionBinding>& conditions) {
+  std::vector<const ConditionBinding*> out;
+  for (const auto& c : conditions)
+    if (std::none_of(out.begin(), out.end(), [&](auto* o) { return o->index == c.index; }))
+      out.push_back(&c);
+  return out;
+}
 
 std::string condition_override(const ConditionBinding& c, double column_value) {
   return fmt::format("{}={:.17g}", c.key, c.factor * column_value);

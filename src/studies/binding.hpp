@@ -18,6 +18,11 @@ struct ConditionBinding {
   double factor = 1;  // the key is set to factor * the column's value ("COL:key*2.5")
 };
 
+// The first binding of each measured column the conditions read, in binding order: one per
+// condition column (a column may set several keys).
+std::vector<const ConditionBinding*>
+distinct_conditions(const std::vector<ConditionBinding>& conditions);
+
 // "key=value" (factor applied, SI, full precision) for one condition at a column value.
 std::string condition_override(const ConditionBinding& c, double column_value);
 

@@ -112,11 +112,7 @@ namespace {
 
 std::string where_of(const config::Config& cfg, const std::string& section,
                      const std::string& key) {
-  if (cfg.user_set(section, key)) {
-    const auto& w = cfg.value(section, key).where;
-    if (w.line > 0) return fmt::format("{}:{}: [{}] {}", w.file, w.line, section, key);
-  }
-  return fmt::format("{}: [{}] {}", cfg.source_file(), section, key);
+  return cfg.where(section, key);
 }
 
 // "file:line: [data.NAME]" of a section, from its first key the user wrote.

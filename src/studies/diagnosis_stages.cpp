@@ -121,10 +121,8 @@ json misfit_patterns(const Study& st, const std::vector<double>& r, double alpha
   for (std::size_t d = 0; d < st.in.data.size(); ++d) {
     const BoundData& bd = st.in.data[d];
     for (std::size_t c = 0; c < bd.compare.size(); ++c) {
-      std::vector<int> seen; // a column that sets several keys is one condition
-      for (const auto& cond : bd.conditions) {
-        if (std::find(seen.begin(), seen.end(), cond.index) != seen.end()) continue;
-        seen.push_back(cond.index);
+      for (const ConditionBinding* pc : distinct_conditions(bd.conditions)) {
+        const ConditionBinding& cond = *pc;
         std::vector<double> x, y, ay;
         double worst = 0, worst_at = 0, lo = INFINITY, hi = -INFINITY;
         for (std::size_t i = 0; i < st.pts.size(); ++i) {
@@ -371,10 +369,8 @@ json separating_measurement(Study& st, const Fit& fa, const Fit& fb) {
         probes.push_back(
             {key, label, column, lo + (hi - lo) * k / std::max(1, st.in.probe_points - 1)});
     };
-    std::vector<int> probed;
-    for (const auto& c : bd.conditions) {
-      if (std::find(probed.begin(), probed.end(), c.index) != probed.end()) continue;
-      probed.push_back(c.index);
+    for (const ConditionBinding* pc : distinct_conditions(bd.conditions)) {
+      const ConditionBinding& c = *pc;
       double lo = INFINITY, hi = -INFINITY;
       for (const auto& row : bd.data.rows) {
         lo = std::min(lo, row[c.index]);

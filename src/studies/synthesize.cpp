@@ -156,10 +156,8 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
       "# replicates: {}\n# uncertainty: one standard deviation: the added noise and the standard "
       "error of the replicates' mean combined\n",
       reps);
-  // Each condition column once (a column may set several keys).
   std::vector<int> cols;
-  for (const auto& c : conds)
-    if (std::find(cols.begin(), cols.end(), c.index) == cols.end()) cols.push_back(c.index);
+  for (const ConditionBinding* c : distinct_conditions(conds)) cols.push_back(c->index);
   std::string header;
   for (int i : cols)
     header +=

@@ -62,6 +62,16 @@ bool Config::user_set(const std::string& section, const std::string& key) const 
   return has(section, key) && !value(section, key).from_default;
 }
 
+std::string Config::where(const std::string& section, const std::string& key) const {
+  std::string at = source_file();
+  if (user_set(section, key)) {
+    const Location& w = value(section, key).where;
+    if (!w.file.empty()) at = w.file;
+    if (w.line > 0) at += ":" + std::to_string(w.line);
+  }
+  return at + ": [" + section + "] " + key;
+}
+
 std::vector<std::string> Config::instances(const std::string& family) const {
   const auto it = instances_.find(family);
   return it == instances_.end() ? std::vector<std::string>{} : it->second;

@@ -47,6 +47,8 @@ public:
   bool has(const std::string& section, const std::string& key) const; // set by user or default
   bool user_set(const std::string& section, const std::string& key) const;
   const Value& value(const std::string& section, const std::string& key) const;
+  // "file:line: [section] key" where the user set it (the config file for a default), for errors.
+  std::string where(const std::string& section, const std::string& key) const;
 
   // Instances of a family, in file order: instances("material") -> {"glass", "steel"};
   // instances("contact") -> {"glass.glass", "glass.steel"}.
