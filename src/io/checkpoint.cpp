@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "dem/particle_record.hpp"
+#include "io/checkpoint_check.hpp"
 #include "io/collective_error.hpp"
 #include "io/h5_write.hpp"
 
@@ -13,8 +14,9 @@ namespace pstac::io {
 
 namespace {
 
-// Format version: bump when the record layout (dem/particle_record.hpp) changes.
-constexpr std::int64_t kVersion = 2;
+// Format version: bump when the record layout (dem/particle_record.hpp) changes. 3: with a
+// checksum.
+constexpr std::int64_t kVersion = 3;
 
 void write_doubles(hid_t file, const std::string& name, const std::vector<double>& v) {
   H5Handle d = h5::create_dataset(file, name, H5T_IEEE_F64LE, v.size(), 1);
@@ -61,6 +63,16 @@ dem::Inserter::State inserter_state(const std::vector<double>& w) {
   s.next_batch = w.at(4);
   for (std::size_t k = 5; k < w.size(); ++k) s.rng.push_back(static_cast<char>(w[k]));
   return s;
+}
+
+// The header values the checksum covers, in a fixed order.
+constexpr const char* kHeader[] = {"time",      "steps", "next_gid",     "lost",
+                                   "particles", "walls", "contributors", "inserters"};
+
+// The checksum as two 32-bit halves: attributes are read back as doubles, exact below 2^53.
+void write_checksum(hid_t file, std::uint64_t h) {
+  h5::write_attribute(file, "checksum_hi", static_cast<std::int64_t>(h >> 32));
+  h5::write_attribute(file, "checksum_lo", static_cast<std::int64_t>(h & 0xffffffffULL));
 }
 
 } // namespace
@@ -136,9 +148,14 @@ void write_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
         for (const dem::Wall& w : solver.walls())
           walls.insert(walls.end(), {w.point.x, w.point.y, w.point.z});
         write_doubles(f.get(), "wall_points", walls);
-        for (std::size_t k = 0; k < solver.inserters().size(); ++k)
-          write_doubles(f.get(), "inserter_" + std::to_string(k),
-                        inserter_words(solver.inserters()[k].state()));
+        std::vector<std::vector<double>> ins;
+        for (std::size_t k = 0; k < solver.inserters().size(); ++k) {
+          ins.push_back(inserter_words(solver.inserters()[k].state()));
+          write_doubles(f.get(), "inserter_" + std::to_string(k), ins.back());
+        }
+        std::vector<double> head;
+        for (const char* name : kHeader) head.push_back(read_attribute(f.get(), name, tmp));
+        write_checksum(f.get(), checkpoint_digest(head, records, walls, ins));
         h5::close_file(f, tmp);
       }
       std::filesystem::rename(tmp, path);
@@ -175,14 +192,34 @@ void read_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
     expect("walls", solver.walls().size());
     expect("contributors", solver.contributors().size());
     expect("inserters", solver.inserters().size());
-    head[0] = read_attribute(f.get(), "time", path);
-    head[1] = read_attribute(f.get(), "steps", path);
-    head[2] = read_attribute(f.get(), "next_gid", path);
-    head[3] = read_attribute(f.get(), "lost", path);
+    std::vector<double> header;
+    for (const char* name : kHeader) header.push_back(read_attribute(f.get(), name, path));
+    std::copy(header.begin(), header.begin() + 4, head);
     records = read_doubles(f.get(), "records", path);
     walls = read_doubles(f.get(), "wall_points", path);
     for (std::size_t k = 0; k < solver.inserters().size(); ++k)
       inserters.push_back(read_doubles(f.get(), "inserter_" + std::to_string(k), path));
+    const std::uint64_t sum =
+        (static_cast<std::uint64_t>(read_attribute(f.get(), "checksum_hi", path)) << 32) |
+        static_cast<std::uint64_t>(read_attribute(f.get(), "checksum_lo", path));
+    if (sum != checkpoint_digest(header, records, walls, inserters))
+      throw InputError(fmt::format("{}: the checksum does not match its contents: the file is "
+                                   "damaged (or was changed after it was written)",
+                                   path.string()));
+    if (walls.size() != 3 * solver.walls().size())
+      throw InputError(fmt::format("{}: {} wall coordinates for {} walls", path.string(),
+                                   walls.size(), solver.walls().size()));
+    RecordLayout layout;
+    layout.walls = solver.walls().size();
+    layout.contributors = solver.contributors().size();
+    layout.materials = solver.materials().count();
+    layout.domain = solver.domain();
+    layout.particles = static_cast<std::int64_t>(header[4]);
+    if (const std::string bad = check_records(records, layout); !bad.empty())
+      throw InputError(fmt::format("{}: {}", path.string(), bad));
+    for (const auto& w : inserters)
+      if (w.size() < 5)
+        throw InputError(fmt::format("{}: an inserter's state is cut short", path.string()));
   } catch (const std::exception& e) {
     error = e.what();
   }

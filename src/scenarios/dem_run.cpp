@@ -17,8 +17,21 @@ namespace pstac::scenarios {
 
 namespace {
 
-// The restart file ("" for none): it must exist and lie outside the run directory, which the
-// run would overwrite.
+// Whether `file` lies in `folder` or below it (both resolved: relative, bare or linked names).
+bool lies_within(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  std::error_code ec;
+  const auto f = std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
+  const auto d = std::filesystem::weakly_canonical(std::filesystem::absolute(folder, ec), ec);
+  if (ec) return false;
+  for (auto p = f.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (p == d) return true;
+    if (p == p.root_path()) break;
+  }
+  return false;
+}
+
+// The restart file ("" for none): it must exist and lie outside the run directory (its
+// snapshots included), which the run would overwrite.
 std::string check_restart_source(const config::Config& cfg, const io::RunDirectory& dir) {
   const std::string restart = cfg.string("restart", "from");
   if (!restart.empty()) {
@@ -26,7 +39,7 @@ std::string check_restart_source(const config::Config& cfg, const io::RunDirecto
     std::error_code ec;
     if (!std::filesystem::is_regular_file(restart, ec))
       throw CollectiveInputError(at + ": no such file");
-    if (std::filesystem::equivalent(std::filesystem::path(restart).parent_path(), dir.root(), ec))
+    if (lies_within(restart, dir.root()))
       throw CollectiveInputError(
           at + " is in the run directory [output] dir = " + dir.root().string() +
           ", which the restarted run would overwrite: give another [output] dir");
@@ -95,10 +108,13 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                 cfg.scenario().c_str(), dt, dt / setup.collision_time, setup.collision_time,
                 every.total_steps, solver.time + duration, dir.root().c_str());
 
-  RunRecorder recorder(cfg, dir, solver, ctx.comm);
   RunState state(solver);
   if (!restart.empty()) {
-    io::read_checkpoint(solver, restart);
+    try {
+      io::read_checkpoint(solver, restart);
+    } catch (const RunError& e) { // the same on every rank: a bad file is an input error
+      throw CollectiveInputError(cfg.where("restart", "from") + ": " + e.what());
+    }
     if (root && !ctx.quiet)
       std::printf("pstac: restarted from %s at t = %.6g s (step %ld), %lld particles\n",
                   restart.c_str(), solver.time, solver.steps,
@@ -120,6 +136,8 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   const std::unique_ptr<DeviceStepper> device =
       select_backend(setup.backend, solver, ctx.comm, root && !ctx.quiet);
   state.use_device(device.get());
+  // Only now, with the run known to start, are the earlier run's results replaced.
+  RunRecorder recorder(cfg, dir, solver, ctx.comm);
   if (root) write_run_header(cfg, ctx, dir, device != nullptr);
   report_shortfall(solver, root);
   // On the GPU, steps run in stretches up to the next sample or snapshot (state stays there).

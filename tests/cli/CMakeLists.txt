@@ -97,6 +97,17 @@ if(TARGET pstac)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_time.sh $<TARGET_FILE:pstac>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/restart_end_time)
   set_tests_properties("cli/restart_end_time" PROPERTIES LABELS unit TIMEOUT 300)
+  # A run that fails at start-up keeps the earlier results; a restart never reads from the
+  # folder it would overwrite.
+  add_test(NAME "cli/results_kept_on_failed_start"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_results_kept.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/results_kept)
+  set_tests_properties("cli/results_kept_on_failed_start" PROPERTIES LABELS unit TIMEOUT 300)
+  # A damaged checkpoint, or one from another set-up, is refused with its file named.
+  add_test(NAME "cli/checkpoint_damage"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint_damage.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/checkpoint_damage)
+  set_tests_properties("cli/checkpoint_damage" PROPERTIES LABELS unit TIMEOUT 300)
   # With nothing held out the diagnosis lists what meets the data and names no cause.
   add_test(NAME "cli/diagnose_no_holdout"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_diagnose_no_holdout.sh
