@@ -68,16 +68,19 @@ int run(int argc, char** argv) {
       throw CollectiveInputError(e.what());
     }
   }();
-  if (opt.check) {
-    if (rank == 0) {
-      std::printf("%s: valid configuration for scenario '%s'\n", opt.config_path.c_str(),
-                  cfg.scenario().c_str());
-      std::fputs(cfg.describe().c_str(), stdout);
-    }
-    return 0;
-  }
   const auto* scenario = scenarios::find(cfg.scenario());
   scenarios::RunContext ctx{MPI_COMM_WORLD, opt.quiet, command_line(argc, argv)};
+  if (opt.check) {
+    if (rank == 0) std::fputs(cfg.describe().c_str(), stdout);
+    // Then what a run would build (files it reads, particles, time step), when the scenario
+    // can: an error there is the run's error, before any step.
+    const int code = scenario->check ? scenario->check(cfg, ctx) : 0;
+    if (rank == 0 && code == 0)
+      std::printf("%s: valid configuration for scenario '%s'%s\n", opt.config_path.c_str(),
+                  cfg.scenario().c_str(),
+                  scenario->check ? " (its set-up built)" : " (keys and values checked)");
+    return code;
+  }
   return scenario->run(cfg, ctx);
 }
 

@@ -22,15 +22,24 @@ void throw_if_root_failed(const std::string& root_error, MPI_Comm comm) {
   if (!message.empty()) throw RunError(message);
 }
 
-void throw_if_any_failed(const std::string& local_error, MPI_Comm comm) {
+// The lowest failing rank's message on every rank ("" when none failed).
+std::string first_error(const std::string& local_error, MPI_Comm comm) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const int mine = local_error.empty() ? size : rank;
   int first = size;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
-  if (first == size) return;
-  throw RunError(broadcast_text(rank == first ? local_error : std::string(), first, comm));
+  if (first == size) return {};
+  return broadcast_text(rank == first ? local_error : std::string(), first, comm);
+}
+
+void throw_if_any_failed(const std::string& local_error, MPI_Comm comm) {
+  if (std::string e = first_error(local_error, comm); !e.empty()) throw RunError(e);
+}
+
+void throw_input_if_any_failed(const std::string& local_error, MPI_Comm comm) {
+  if (std::string e = first_error(local_error, comm); !e.empty()) throw CollectiveInputError(e);
 }
 
 } // namespace pstac::io

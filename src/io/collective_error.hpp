@@ -14,4 +14,8 @@ void throw_if_root_failed(const std::string& root_error, MPI_Comm comm);
 // RunError with the message of the lowest failing rank.
 void throw_if_any_failed(const std::string& local_error, MPI_Comm comm);
 
+// The same for input errors: every rank throws CollectiveInputError (printed once by rank 0,
+// a quiet exit with code 2 everywhere) with the lowest failing rank's message.
+void throw_input_if_any_failed(const std::string& local_error, MPI_Comm comm);
+
 } // namespace pstac::io

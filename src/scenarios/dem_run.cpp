@@ -7,6 +7,7 @@
 #include "io/provenance.hpp"
 #include "scenarios/dem_device.hpp"
 #include "scenarios/dem_run_record.hpp"
+#include "scenarios/restart_source.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,36 +17,6 @@
 namespace pstac::scenarios {
 
 namespace {
-
-// Whether `file` lies in `folder` or below it (both resolved: relative, bare or linked names).
-bool lies_within(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  std::error_code ec;
-  const auto f = std::filesystem::weakly_canonical(std::filesystem::absolute(file, ec), ec);
-  const auto d = std::filesystem::weakly_canonical(std::filesystem::absolute(folder, ec), ec);
-  if (ec) return false;
-  for (auto p = f.parent_path(); !p.empty(); p = p.parent_path()) {
-    if (p == d) return true;
-    if (p == p.root_path()) break;
-  }
-  return false;
-}
-
-// The restart file ("" for none): it must exist and lie outside the run directory (its
-// snapshots included), which the run would overwrite.
-std::string check_restart_source(const config::Config& cfg, const io::RunDirectory& dir) {
-  const std::string restart = cfg.string("restart", "from");
-  if (!restart.empty()) {
-    const std::string at = cfg.where("restart", "from") + " = " + restart;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(restart, ec))
-      throw CollectiveInputError(at + ": no such file");
-    if (lies_within(restart, dir.root()))
-      throw CollectiveInputError(
-          at + " is in the run directory [output] dir = " + dir.root().string() +
-          ", which the restarted run would overwrite: give another [output] dir");
-  }
-  return restart;
-}
 
 // Steps between outputs, from the configured intervals (at least one; 0: never).
 struct Cadence {
@@ -98,7 +69,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   const bool root = rank == 0;
 
   // A restart is checked before anything is written: it must not overwrite its own source.
-  const std::string restart = check_restart_source(cfg, dir);
+  const std::string restart = check_restart_source(cfg, dir.root());
   const double duration = setup.duration;
   const double dt = solver.settings().dt;
   const Cadence every = cadence_of(cfg, duration, dt);
@@ -110,11 +81,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
 
   RunState state(solver);
   if (!restart.empty()) {
-    try {
-      io::read_checkpoint(solver, restart);
-    } catch (const RunError& e) { // the same on every rank: a bad file is an input error
-      throw CollectiveInputError(cfg.where("restart", "from") + ": " + e.what());
-    }
+    read_restart(cfg, solver, restart);
     if (root && !ctx.quiet)
       std::printf("pstac: restarted from %s at t = %.6g s (step %ld), %lld particles\n",
                   restart.c_str(), solver.time, solver.steps,

@@ -5,7 +5,9 @@
 #include "dem/materials.hpp"
 #include "dem/sphere.hpp"
 #include "dem/timestep.hpp"
+#include "io/collective_error.hpp"
 #include "mesh/mesh_setup.hpp"
+#include "scenarios/dem_setup_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +49,8 @@ void add_dem_schema(config::Schema& schema) {
           "Fraction of the shortest collision time used as time step (1/50 by default; above "
           "0.1 a warning, above 0.25 refused as unstable).",
           1e-6, 0.25),
-      key("gravity", Type::Vec3, Dim::Acceleration, "0, 0, -9.81", "Gravitational acceleration."),
+      key("gravity", Type::Vec3, Dim::Acceleration, "0, 0, -9.81",
+          "Gravitational acceleration (each component within 1000 g).", -1e4, 1e4),
       key("rotation", Type::Bool, Dim::None, "off",
           "Integrate particle rotation. off = translation only, the thesis model (its 'rolling "
           "and twisting ignored'); with a pure slider and rotation on, spheres roll away."),
@@ -123,7 +126,8 @@ void add_dem_schema(config::Schema& schema) {
       key("d_max", Type::Real, Dim::Length, "0", "normal/lognormal: largest diameter kept.", 0.0),
       sieve_file_key(),
       key("count", Type::Integer, Dim::None, "0",
-          "How many particles (lattice: at most this many, 0 fills the region).", 0, 1e12),
+          "How many particles (lattice: at most this many, 0 fills the region).", 0,
+          kMaxInsertedParticles),
       key("fraction", Type::Real, Dim::None, "0",
           "random: solid fraction to reach (0 = use count).", 0.0, 0.74),
       key("rate", Type::Real, Dim::Frequency, "0", "pour: particles per second.", 0.0),
@@ -316,10 +320,6 @@ double shortest_collision_time(const std::vector<dem::InsertSpec>& specs,
   return tc;
 }
 
-} // namespace
-
-namespace {
-
 // Velocity Verlet on a linear contact is unstable above dt = 2/omega = 0.64 of the collision
 // time, and particles fly off well below it (0.63 lost 8 of 10); above a quarter the contact is
 // resolved by fewer than four steps. Refused above kMaxStepFraction, a warning above
@@ -354,10 +354,8 @@ void check_time_step(const config::Config& cfg, double dt, double collision_time
                  static_cast<int>(1.0 / kSafeStepFraction));
 }
 
-} // namespace
-
-DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
-                   const std::vector<std::string>& body_materials) {
+DemSetup build_dem_here(const config::Config& cfg, MPI_Comm comm,
+                        const std::vector<std::string>& body_materials) {
   dem::MaterialTable mats = dem::build_material_table(cfg);
   std::vector<dem::Wall> walls;
   for (const auto& name : cfg.instances("wall")) walls.push_back(build_wall(cfg, name, mats));
@@ -368,12 +366,15 @@ DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
     specs.push_back(build_insert(cfg, name, mats, seed * 1000003ULL + (++k)));
   if (specs.empty())
     throw InputError(cfg.source_file() + ": no [insert.NAME] section: nothing to simulate");
+  const dem::Domain domain = build_domain(cfg);
+  for (const auto& spec : specs) check_insert_fits(cfg, spec, domain, walls);
 
   DemSetup out;
   out.duration = cfg.real("simulation", "duration");
   out.backend = cfg.string("simulation", "backend");
   std::vector<int> mesh_mats = mesh::mesh_materials(cfg, mats);
   for (const auto& m : body_materials) mesh_mats.push_back(mats.index(m, "body material"));
+  check_contact_pairs(cfg, specs, walls, mesh_mats, mats);
   out.collision_time = shortest_collision_time(specs, walls, mesh_mats, mats);
   dem::SolverSettings st;
   st.dt = cfg.real("simulation", "timestep");
@@ -395,10 +396,28 @@ DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
   st.balance_threshold = cfg.real("parallel", "balance_threshold");
   st.balance_every = cfg.integer("parallel", "balance_every");
 
-  out.solver =
-      std::make_unique<dem::Solver>(comm, build_domain(cfg), std::move(mats), std::move(walls), st);
+  out.solver = std::make_unique<dem::Solver>(comm, domain, std::move(mats), std::move(walls), st);
   for (auto& s : specs) out.solver->add_inserter(std::move(s));
   mesh::build_mesh_bodies(cfg, *out.solver);
+  return out;
+}
+
+} // namespace
+
+// The set-up depends only on the config and the files it names, so every rank fails alike;
+// the agreement makes sure of it before the error is printed once.
+DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
+                   const std::vector<std::string>& body_materials) {
+  DemSetup out;
+  std::string error;
+  try {
+    out = build_dem_here(cfg, comm, body_materials);
+  } catch (const CollectiveInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  io::throw_input_if_any_failed(error, comm);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include "dem/gather.hpp"
 #include "dem/repose_angle.hpp"
 #include "io/timeseries_csv.hpp"
+#include "scenarios/dem_check.hpp"
 #include "scenarios/dem_run.hpp"
 
 #include <cmath>
@@ -156,6 +157,10 @@ const config::Schema& pile_schema() {
 int pile_run(const config::Config& cfg, const RunContext& ctx) {
   run_pile(cfg, ctx);
   return 0;
+}
+
+int pile_check(const config::Config& cfg, const RunContext& ctx) {
+  return check_dem(cfg, ctx);
 }
 
 PileOutcome pile_experiment(const config::Config& cfg, const RunContext& ctx) {

@@ -10,6 +10,8 @@ namespace pstac::scenarios {
 
 const config::Schema& pile_schema();
 int pile_run(const config::Config& cfg, const RunContext& ctx);
+// --check: builds the run's set-up (check_dem), writes nothing.
+int pile_check(const config::Config& cfg, const RunContext& ctx);
 
 // One pile run with its measurement, for studies: writes the same run directory as pile_run
 // and returns the repose result on every rank (the profile only on rank 0), so that a study

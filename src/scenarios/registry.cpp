@@ -63,9 +63,10 @@ namespace {
 std::vector<ScenarioInfo>& registry() {
   static std::vector<ScenarioInfo> list = {
       {"pile", "particles poured on a plate form a pile; measures the angle of repose",
-       &pile_schema, &pile_run, pile_outputs(), &pile_measure},
+       &pile_schema, &pile_run, pile_outputs(), &pile_measure, &pile_check},
       {"rheometer", "virtual FT4 rheometer: downward test, blade force, torque and flow energy",
-       &rheometer_schema, &rheometer_run, rheometer_outputs(), &rheometer_measure},
+       &rheometer_schema, &rheometer_run, rheometer_outputs(), &rheometer_measure,
+       &rheometer_check},
       {"impact", "one sphere hits a plane or a sphere: restitution, spin, rebound angle",
        &impact_schema, &impact_run, impact_outputs(), &impact_measure},
   };

@@ -38,6 +38,9 @@ struct ScenarioInfo {
   // of ctx.comm (writing only what its config asks for). Empty / null for studies.
   std::vector<OutputSpec> outputs = {};
   Outputs (*measure)(const config::Config& cfg, const RunContext& ctx) = nullptr;
+  // pstac --check beyond the config's syntax: builds what a run builds short of running it,
+  // writes nothing, returns the exit code (null: the config's check is all there is).
+  int (*check)(const config::Config& cfg, const RunContext& ctx) = nullptr;
 
   const OutputSpec* output(const std::string& wanted) const; // nullptr when unknown
 };

@@ -17,6 +17,7 @@
 #include "mesh/generators_ft4.hpp"
 #include "mesh/mesh_body.hpp"
 #include "mesh/motion_program.hpp"
+#include "scenarios/dem_check.hpp"
 #include "scenarios/dem_run.hpp"
 #include "scenarios/flow_energy.hpp"
 
@@ -108,20 +109,6 @@ double bed_surface(const dem::Solver& solver, double bore_radius, double quantil
   return z;
 }
 
-// Every inserted material needs a contact pair with the vessel and the blade (MeshBody would
-// only find out at the first touch, after the fill).
-void check_pairs(const DemSetup& setup, const std::vector<int>& body_materials) {
-  const dem::Solver& s = *setup.solver;
-  for (const auto& ins : s.inserters()) {
-    const auto& sp = ins.spec();
-    for (int b : body_materials)
-      if (!s.materials().pair(sp.material, b).defined)
-        throw InputError("rheometer: no [contact] section for '" +
-                         s.materials().materials[sp.material].name + "' and '" +
-                         s.materials().materials[b].name + "'");
-  }
-}
-
 struct Bins {
   double t0 = 0.0, width = 0.0;
   std::vector<double> fz, tz, work; // integrals over each bin (this rank, then summed)
@@ -168,7 +155,6 @@ RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
   const int vessel_mat =
       mats.index(cfg.string(R, "vessel_material"), "[rheometer] vessel_material");
   const int blade_mat = mats.index(cfg.string(R, "blade_material"), "[rheometer] blade_material");
-  check_pairs(setup, {vessel_mat, blade_mat});
 
   mesh::Ft4VesselSpec vs =
       cfg.string(R, "vessel") == "50mm" ? mesh::ft4_vessel_50mm() : mesh::ft4_vessel_25mm();
@@ -350,6 +336,13 @@ const config::Schema& rheometer_schema() {
 int rheometer_run(const config::Config& cfg, const RunContext& ctx) {
   run(cfg, ctx);
   return 0;
+}
+
+// The vessel and blade are generated at the start of the run; the check builds the rest.
+int rheometer_check(const config::Config& cfg, const RunContext& ctx) {
+  return check_dem(
+      cfg, ctx,
+      {cfg.string("rheometer", "vessel_material"), cfg.string("rheometer", "blade_material")});
 }
 
 RheometerOutcome rheometer_experiment(const config::Config& cfg, const RunContext& ctx) {

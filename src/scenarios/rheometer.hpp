@@ -10,6 +10,8 @@ namespace pstac::scenarios {
 
 const config::Schema& rheometer_schema();
 int rheometer_run(const config::Config& cfg, const RunContext& ctx);
+// --check: builds the run's set-up (check_dem), writes nothing.
+int rheometer_check(const config::Config& cfg, const RunContext& ctx);
 
 // The test part of one run, on every rank: samples from the blade tip entering the powder to
 // the end of the test, ordered by time (height falling).

@@ -103,6 +103,11 @@ if(TARGET pstac)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_results_kept.sh $<TARGET_FILE:pstac>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/results_kept)
   set_tests_properties("cli/results_kept_on_failed_start" PROPERTIES LABELS unit TIMEOUT 300)
+  # --check builds the set-up (pairs, regions, STL, restart file) and writes nothing.
+  add_test(NAME "cli/check_builds_setup"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_check_builds.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_builds)
+  set_tests_properties("cli/check_builds_setup" PROPERTIES LABELS unit TIMEOUT 120)
   # A damaged checkpoint, or one from another set-up, is refused with its file named.
   add_test(NAME "cli/checkpoint_damage"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint_damage.sh $<TARGET_FILE:pstac>

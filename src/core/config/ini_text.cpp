@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <ini.h>
+#include <map>
 #include <string_view>
 
 namespace pstac::config {
@@ -23,7 +24,15 @@ struct ParseState {
   RawDocument doc;
   std::vector<std::string> lines; // for syntax-error messages
   std::string error;              // first problem found inside the callbacks
+  // Where each section header and each key first appeared in this file: one file sets each
+  // once (an including file may still override an included one).
+  std::map<std::string, int> header_line;
+  std::map<std::pair<std::string, std::string>, int> key_line;
 };
+
+void fail(ParseState& st, const std::string& message) {
+  if (st.error.empty()) st.error = st.file + ":" + std::to_string(st.line) + ": " + message;
+}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
@@ -42,6 +51,9 @@ void note_header(ParseState& st, std::string_view line) {
   const auto close = line.find(']');
   if (close == std::string_view::npos) return; // inih reports the syntax error
   st.section = std::string(trim(line.substr(1, close - 1)));
+  if (const auto [it, fresh] = st.header_line.emplace(st.section, st.line); !fresh)
+    fail(st, "section [" + st.section + "] appears twice in this file (first at line " +
+                 std::to_string(it->second) + "): merge the two");
   st.doc.sections.push_back({st.section, {st.file, st.line}});
 }
 
@@ -56,9 +68,11 @@ char* read_line(char* buffer, int size, void* stream) {
   const std::string_view line = st.text.substr(st.pos, n);
   st.lines.emplace_back(trim(line));
   if (n + 1 > static_cast<std::size_t>(size)) {
-    if (st.error.empty()) st.error = st.file + ":" + std::to_string(st.line) + ": line is too long";
+    fail(st, "line is too long");
     n = static_cast<std::size_t>(size) - 1;
   }
+  // inih reads C strings: a NUL byte would silently cut the line there.
+  if (line.find('\0') != std::string_view::npos) fail(st, "the line holds a NUL byte");
   std::memcpy(buffer, line.data(), n);
   buffer[n] = '\0';
   st.pos = end;
@@ -69,8 +83,11 @@ char* read_line(char* buffer, int size, void* stream) {
 int on_key(void* user, const char* /*section*/, const char* name, const char* value) {
   auto& st = *static_cast<ParseState*>(user);
   const std::string key(trim(name));
-  if (key.empty() && st.error.empty())
-    st.error = st.file + ":" + std::to_string(st.line) + ": missing key name before '='";
+  if (key.empty()) fail(st, "missing key name before '='");
+  if (const auto [it, fresh] = st.key_line.emplace(std::pair{st.section, key}, st.line);
+      !fresh && key != "include")
+    fail(st, "[" + st.section + "] " + key + " is set twice in this file (first at line " +
+                 std::to_string(it->second) + "): which one is meant?");
   std::string_view v = trim(value);
   // inih keeps "key =   # note" as "# note"; a value that starts a comment is empty.
   if (!v.empty() && (v.front() == '#' || v.front() == ';')) v = {};
