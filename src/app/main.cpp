@@ -68,6 +68,11 @@ int run(int argc, char** argv) {
       throw CollectiveInputError(e.what());
     }
   }();
+  // An empty [output] dir would scatter the results into the working folder.
+  if (cfg.has("output", "dir") && cfg.string("output", "dir").empty())
+    throw CollectiveInputError(cfg.where("output", "dir") +
+                               " is empty: name a folder for the results (. for the working "
+                               "folder)");
   const auto* scenario = scenarios::find(cfg.scenario());
   scenarios::RunContext ctx{MPI_COMM_WORLD, opt.quiet, command_line(argc, argv)};
   if (opt.check) {

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -85,6 +86,7 @@ private:
     if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty()) {
       fail(number, fmt::format("'{}' is not a number", field));
     }
+    if (!std::isfinite(value)) fail(number, fmt::format("'{}' is not a finite number", field));
     return value;
   }
 

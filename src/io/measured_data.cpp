@@ -122,6 +122,16 @@ std::vector<double> MeasuredData::column(const std::string& name) const {
   throw InputError(source_file + ": no column '" + name + "'");
 }
 
+std::vector<double> MeasuredData::column(const std::string& name,
+                                         const std::string& si_unit) const {
+  for (const auto& c : columns)
+    if (c.name == name && c.si_unit != si_unit)
+      throw InputError(fmt::format("{}: column '{}' is in {} ({}), expected a unit of {}",
+                                   source_file, name, c.unit.empty() ? "no unit" : c.unit,
+                                   c.si_unit.empty() ? "dimensionless" : c.si_unit, si_unit));
+  return column(name);
+}
+
 std::vector<double> MeasuredData::uncertainty(const std::string& name) const {
   for (const auto& c : columns)
     if (c.name == name && c.uncertainty >= 0) return column(columns[c.uncertainty].name);

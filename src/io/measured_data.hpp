@@ -32,6 +32,9 @@ struct MeasuredData {
   bool has(const std::string& column) const;
   // Column values in SI; throws InputError naming the file when the column is absent.
   std::vector<double> column(const std::string& name) const;
+  // The same, refusing a column whose unit is not of the kind `si_unit` names (J for an
+  // energy: a column in N is an InputError naming the file, the column and both units).
+  std::vector<double> column(const std::string& name, const std::string& si_unit) const;
   // Per-point uncertainty of a column (same unit; from its NAME_u column); empty if none.
   std::vector<double> uncertainty(const std::string& name) const;
   // A condition in SI; throws InputError naming the file when it is absent.

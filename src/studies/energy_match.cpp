@@ -23,7 +23,8 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 EnergyMatch match_energy(const scenarios::RheometerOutcome& sim, const io::MeasuredData& meas) {
   if (sim.height.size() < 2) throw RunError("rheometer run has fewer than 2 test samples");
-  const std::vector<double> mh = meas.column("height"), me = meas.column("cumulative_energy");
+  const std::vector<double> mh = meas.column("height", "m"),
+                            me = meas.column("cumulative_energy", "J");
   const double sim_low = *std::min_element(sim.height.begin(), sim.height.end());
   const double meas_low = *std::min_element(mh.begin(), mh.end());
   EnergyMatch m;

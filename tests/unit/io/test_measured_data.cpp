@@ -79,3 +79,23 @@ TEST_CASE("measured data: broken files name the problem", "[io][measured]") {
       io::parse_measured_data(head + "angle [deg], angle_u [deg]\n21.5, 0.5\n", "f.csv");
   CHECK(d.column("angle")[0] == Approx(21.5 * M_PI / 180.0));
 }
+
+TEST_CASE("measured data: a column of the wrong kind and non-finite values are refused",
+          "[io][measured]") {
+  const io::MeasuredData d = io::parse_measured_data(kGood, "e.csv");
+  CHECK(d.column("cumulative_energy", "J").at(1) == Approx(0.0125));
+  std::string newtons = kGood;
+  newtons.replace(newtons.find("cumulative_energy [mJ], cumulative_energy_u [mJ]"), 48,
+                  "cumulative_energy [N], cumulative_energy_u [N]");
+  const io::MeasuredData n = io::parse_measured_data(newtons, "n.csv");
+  CHECK_THROWS_WITH(n.column("cumulative_energy", "J"),
+                    ContainsSubstring("n.csv") &&
+                        ContainsSubstring("'cumulative_energy' is in N") &&
+                        ContainsSubstring("expected a unit of J"));
+  for (const char* bad : {"nan", "inf", "-inf"}) {
+    std::string text = kGood;
+    text.replace(text.find("5, 12.5, 1.5"), 12, std::string("5, ") + bad + ", 1.5");
+    CHECK_THROWS_WITH(io::parse_measured_data(text, "b.csv"),
+                      ContainsSubstring("b.csv:10") && ContainsSubstring("not a finite number"));
+  }
+}
