@@ -67,16 +67,39 @@ SizeDistribution SizeDistribution::sieve(std::vector<double> d, std::vector<doub
   return s;
 }
 
+namespace {
+
+// The diameter unit named in a sieve table's header ("diameter [um], passing [-]"): its factor
+// to metres; throws InputError naming the line for a header without a length unit.
+double diameter_unit(const std::string& header, const std::string& where) {
+  const auto open = header.find('['), close = header.find(']');
+  if (open == std::string::npos || close == std::string::npos || close < open)
+    throw InputError(where + ": the header '" + header +
+                     "' gives no unit for the diameter: write 'diameter [um], passing [-]' "
+                     "(m, cm, mm or um)");
+  const std::string unit = header.substr(open + 1, close - open - 1);
+  if (unit == "m") return 1.0;
+  if (unit == "cm") return 1e-2;
+  if (unit == "mm") return 1e-3;
+  if (unit == "um" || unit == "\u00b5m" || unit == "\u03bcm") return 1e-6;
+  throw InputError(where + ": the diameter unit '[" + unit +
+                   "]' is not a length pstac knows (m, cm, mm or um)");
+}
+
+} // namespace
+
 SizeDistribution SizeDistribution::sieve_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open sieve table");
   std::string line;
   std::vector<double> d, p;
-  double scale = 1.0;
+  double scale = 0.0; // set by the header, which must come first
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
+    const std::string where = path + ":" + std::to_string(lineno);
     std::string fields = line;
     for (char& c : fields)
       if (c == ',' || c == ';' || c == '\t') c = ' ';
@@ -85,14 +108,21 @@ SizeDistribution SizeDistribution::sieve_file(const std::string& path) {
     const bool numbers = static_cast<bool>(row >> a >> b);
     // The header is a line before the first row that is not two numbers (a letter test would
     // take rows in exponent notation, "1e-4,0.1", for headers).
-    if (!numbers && d.empty()) {
-      if (line.find("[um]") != std::string::npos) scale = 1e-6;
-      if (line.find("[mm]") != std::string::npos) scale = 1e-3;
-      continue; // header
+    if (scale == 0.0) {
+      if (numbers)
+        throw InputError(where + ": the table starts without a header naming the diameter's "
+                                 "unit ('diameter [um], passing [-]')");
+      scale = diameter_unit(line, where);
+      continue;
     }
-    if (!numbers)
-      throw InputError(path + ":" + std::to_string(lineno) +
-                       ": expected two numbers (diameter, passing fraction)");
+    if (!numbers) throw InputError(where + ": expected two numbers (diameter, passing fraction)");
+    std::string extra;
+    if (row >> extra)
+      throw InputError(where + ": more than two columns (diameter, passing fraction)");
+    if (!(a > 0.0) || !std::isfinite(a))
+      throw InputError(where + ": the diameter must be a positive number");
+    if (!(b >= 0.0 && b <= 1.0))
+      throw InputError(where + ": the passing fraction must lie in [0, 1] (a fraction, not %)");
     d.push_back(a * scale);
     p.push_back(b);
   }

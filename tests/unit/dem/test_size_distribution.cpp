@@ -221,6 +221,31 @@ TEST_CASE("sieve table read from a CSV file", "[dem][sizes]") {
   SECTION("a missing file is an input error") {
     CHECK_THROWS_AS(SizeDistribution::sieve_file("/nonexistent/pstac_sieve.csv"), InputError);
   }
+  SECTION("centimetres are centimetres") {
+    TempFile f("cm.csv", "diameter [cm],passing [-]\n0.01,0\n0.02,1\n");
+    CHECK(SizeDistribution::sieve_file(f.path.string()).max_diameter() == Approx(2e-4));
+  }
+}
+
+TEST_CASE("sieve tables that would make impossible particles are refused", "[dem][sizes]") {
+  auto refused = [](const char* name, const char* text, const char* why) {
+    TempFile f(name, text);
+    try {
+      SizeDistribution::sieve_file(f.path.string());
+      FAIL(std::string("accepted: ") + name);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(what.find(f.path.string()) != std::string::npos);
+      CHECK(what.find(why) != std::string::npos);
+    }
+  };
+  refused("neg.csv", "diameter [um],passing [-]\n-100,0\n150,1\n", "must be a positive");
+  refused("nounit.csv", "diameter,passing\n100,0\n150,1\n", "gives no unit");
+  refused("noheader.csv", "100,0\n150,1\n", "without a header");
+  refused("inch.csv", "diameter [in],passing [-]\n1,0\n2,1\n", "not a length");
+  refused("percent.csv", "diameter [um],passing [-]\n100,0\n150,100\n", "in [0, 1]");
+  refused("extra.csv", "diameter [um],passing [-]\n100,0,7\n150,1,8\n", "more than two");
 }
 
 TEST_CASE("size distributions: same seed, same sequence", "[dem][sizes]") {
