@@ -24,9 +24,8 @@ struct ParseState {
   RawDocument doc;
   std::vector<std::string> lines; // for syntax-error messages
   std::string error;              // first problem found inside the callbacks
-  // Where each section header and each key first appeared in this file: one file sets each
-  // once (an including file may still override an included one).
-  std::map<std::string, int> header_line;
+  // Where each key first appeared in this file: one file sets each key once (a section may be
+  // opened again; an including file may still override an included one).
   std::map<std::pair<std::string, std::string>, int> key_line;
 };
 
@@ -51,9 +50,6 @@ void note_header(ParseState& st, std::string_view line) {
   const auto close = line.find(']');
   if (close == std::string_view::npos) return; // inih reports the syntax error
   st.section = std::string(trim(line.substr(1, close - 1)));
-  if (const auto [it, fresh] = st.header_line.emplace(st.section, st.line); !fresh)
-    fail(st, "section [" + st.section + "] appears twice in this file (first at line " +
-                 std::to_string(it->second) + "): merge the two");
   st.doc.sections.push_back({st.section, {st.file, st.line}});
 }
 

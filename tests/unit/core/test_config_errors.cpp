@@ -2,6 +2,9 @@
 #include "config_test_support.hpp"
 #include "pstac_catch.hpp"
 
+#include <algorithm>
+#include <sstream>
+
 using namespace pstac;
 using namespace pstac::config;
 using test::contains;
@@ -9,10 +12,43 @@ using test::TempDir;
 
 namespace {
 
+// demo_ini with every line that sets a key `extra` sets again (same section) commented out:
+// one file sets a key once. Line numbers stay those of demo_ini.
+std::string base_without_keys_of(const std::string& extra) {
+  // "section|key" of every key line of `text`, in order ("" for other lines).
+  auto keys_of = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::string section;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      const auto eq = line.find('=');
+      if (!line.empty() && line[0] == '[') section = line.substr(1, line.find(']') - 1);
+      std::string k;
+      if (eq != std::string::npos && !line.empty() && line[0] != '#' && line[0] != '[') {
+        k = line.substr(0, eq);
+        while (!k.empty() && k.back() == ' ') k.pop_back();
+        k = section + "|" + k;
+      }
+      out.push_back(k);
+    }
+    return out;
+  };
+  const std::vector<std::string> again = keys_of(extra), base_keys = keys_of(test::demo_ini);
+  std::string out;
+  std::istringstream base(test::demo_ini);
+  std::size_t n = 0;
+  for (std::string line; std::getline(base, line); ++n) {
+    const std::string& k = base_keys[n];
+    const bool twice = !k.empty() && std::find(again.begin(), again.end(), k) != again.end();
+    out += (twice ? "# " : "") + line + "\n";
+  }
+  return out;
+}
+
 // Loads demo_ini with `extra` appended and returns the error message.
 std::string error_with(const TempDir& dir, const std::string& extra,
                        const std::vector<std::string>& overrides = {}) {
-  const auto path = dir.write("run.ini", std::string(test::demo_ini) + extra);
+  const auto path = dir.write("run.ini", base_without_keys_of(extra) + extra);
   const std::string msg =
       test::error_of([&] { load_local(path, overrides, test::demo_registry()); });
   INFO(msg);
@@ -176,6 +212,15 @@ TEST_CASE("errors: files: missing, empty, missing include, cycle, syntax", "[con
   CHECK(test::error_of([&] { load_local(bad, {}, test::demo_lookup); }) ==
         bad + ":3: cannot parse 'this is not ini': expected [section], key = value or a # "
               "comment");
+  const auto nul = dir.write("nul.ini", std::string("[run]\nscenario = demo\n[simulation]\n"
+                                                    "duration = 1s\0003\n",
+                                                    51));
+  CHECK(test::error_of([&] { load_local(nul, {}, test::demo_lookup); }) ==
+        nul + ":4: the line holds a NUL byte");
+  const auto twice = dir.write("twice.ini", "[run]\nscenario = demo\nscenario = demo\n");
+  CHECK(test::error_of([&] { load_local(twice, {}, test::demo_lookup); }) ==
+        twice + ":3: [run] scenario is set twice in this file (first at line 2): which one is "
+                "meant?");
   const auto top_key = dir.write("top_key.ini", "duration = 1s\n[run]\nscenario = demo\n");
   CHECK(contains(test::error_of([&] { load_local(top_key, {}, test::demo_lookup); }),
                  top_key + ":1: 'duration = 1s' comes before any [section] header"));
