@@ -108,6 +108,12 @@ if(TARGET pstac)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_check_builds.sh $<TARGET_FILE:pstac>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check_builds)
   set_tests_properties("cli/check_builds_setup" PROPERTIES LABELS unit TIMEOUT 120)
+  # SIGKILL of one rank: no hang, a whole checkpoint, and a restart equal bit for bit.
+  add_test(NAME "cli/kill_and_resume"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_resume.sh $<TARGET_FILE:pstac>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+  set_tests_properties("cli/kill_and_resume" PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}")
   # A damaged checkpoint, or one from another set-up, is refused with its file named.
   add_test(NAME "cli/checkpoint_damage"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint_damage.sh $<TARGET_FILE:pstac>
