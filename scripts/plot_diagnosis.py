@@ -241,6 +241,23 @@ def bars(ax, names, values, limits, accepted, cause, limit_label):
         ax.legend(fontsize=7)
 
 
+def chi2_limit(fit, alpha=0.05):
+    """The chi-square value a fit must stay under: the study's own (meets_data_limit), else
+    computed here for 1 or 2 degrees of freedom at alpha = 0.05 (None otherwise)."""
+    if "meets_data_limit" in fit:
+        return fit["meets_data_limit"]
+    dof = fit.get("meets_data_dof")
+    if dof == 2:
+        return -2.0 * math.log(alpha)
+    if dof == 1:  # P(chi2_1 > x) = erfc(sqrt(x / 2)): bisection
+        lo, hi = 0.0, 100.0
+        for _ in range(100):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if math.erfc(math.sqrt(mid / 2)) > alpha else (lo, mid)
+        return lo
+    return None
+
+
 def plot_candidates(doc, k_sig, out):
     cands = doc.get("candidates", [])
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.6))
@@ -260,10 +277,18 @@ def plot_candidates(doc, k_sig, out):
              acc, cause, "1-dof threshold")
         a1.set_title("screening: linearised refit gain of chi2 (training)", fontsize=9)
         fits = [c.get("fit", {}) for c in cands]
-        bars(a2, names, [f.get("heldout_chi2_gain", math.nan) for f in fits],
-             [k_sig * f["heldout_chi2_sd"] if "heldout_chi2_sd" in f else None for f in fits],
-             acc, cause, f"{k_sig:g} x sqrt(2 n_held-out)")
-        a2.set_title("held-out chi2 gain (none: not refitted, or its runs failed)", fontsize=9)
+        if any("meets_data" in f for f in fits):
+            # Nothing held out (holdout = 0): each fit's training chi2 against its limit.
+            bars(a2, names, [f.get("chi2_train", math.nan) for f in fits],
+                 [chi2_limit(f) for f in fits], [bool(f.get("meets_data")) for f in fits],
+                 cause, "chi2 limit at the significance level")
+            a2.set_title("training chi2 of each fit (green: meets the data; nothing held out)",
+                         fontsize=9)
+        else:
+            bars(a2, names, [f.get("heldout_chi2_gain", math.nan) for f in fits],
+                 [k_sig * f["heldout_chi2_sd"] if "heldout_chi2_sd" in f else None for f in fits],
+                 acc, cause, f"{k_sig:g} x sqrt(2 n_held-out)")
+            a2.set_title("held-out chi2 gain (none: not refitted, or its runs failed)", fontsize=9)
         for ax in (a1, a2):
             ax.set_xlabel("green: accepted; black edge: the answer's cause", fontsize=8)
     fig.tight_layout()

@@ -68,6 +68,7 @@ pstac_mpi_tests(test_mpi_dem dem pstac_scenarios)
 
 # Command-line and broken-config tests run the real executable (see tests/cli/).
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 if(PSTAC_HAVE_CUDA)
   add_subdirectory(gpu)

@@ -89,8 +89,15 @@ double diameter_unit(const std::string& header, const std::string& where) {
 } // namespace
 
 SizeDistribution SizeDistribution::sieve_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open sieve table");
+  std::ifstream file(path);
+  if (!file) throw InputError(path + ": cannot open sieve table");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return sieve_text(text.str(), path);
+}
+
+SizeDistribution SizeDistribution::sieve_text(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   std::vector<double> d, p;
   double scale = 0.0; // set by the header, which must come first

@@ -24,6 +24,8 @@ public:
   // Reads a sieve CSV "diameter [m],passing [-]" (a unit in the header like [um] or [mm]
   // scales the first column); errors name file:line.
   static SizeDistribution sieve_file(const std::string& path);
+  // The same on a table held in memory; `name` stands for the file in messages.
+  static SizeDistribution sieve_text(const std::string& text, const std::string& name);
 
   double sample(std::mt19937_64& rng) const;
   double min_diameter() const { return d_min_; }

@@ -530,6 +530,16 @@ void screen_candidates(Study& st) {
     st.screens.push_back(screen(st, c, st.av.r, st.av, st.av_model, st.in.fractions, q1));
     st.say(fmt::format("screen {}: {}", c.name, st.screens.back().j.value("message", "")));
   }
+  // Signatures live in the training residuals with the avatar's own directions projected
+  // out: with fewer than 2 free directions any two are parallel, which says nothing.
+  const long free_directions =
+      static_cast<long>(st.av.r.size()) - static_cast<long>(st.in.phi.size());
+  if (free_directions < 2) {
+    st.say(fmt::format("signatures not compared: {} training points less {} refitted "
+                       "parameter(s) leave {} direction(s), where any two signatures are parallel",
+                       st.av.r.size(), st.in.phi.size(), std::max(0L, free_directions)));
+    return;
+  }
   for (std::size_t a = 0; a < st.in.cands.size(); ++a)
     for (std::size_t b = a + 1; b < st.in.cands.size(); ++b) {
       if (!st.screens[a].survived() || !st.screens[b].survived()) continue;
@@ -593,6 +603,7 @@ void meets_data(Study& st, std::size_t k, json& j) {
   j["fit"]["meets_data"] = p >= st.in.alpha;
   j["fit"]["meets_data_dof"] = dof;
   j["fit"]["meets_data_p"] = p;
+  j["fit"]["meets_data_limit"] = chi2_quantile_upper(st.in.alpha, dof);
 }
 
 } // namespace
