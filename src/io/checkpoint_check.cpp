@@ -57,6 +57,7 @@ std::string check_records(const std::vector<double>& records, const RecordLayout
     if (!(radius > 0) || !(mass > 0) || !(inertia > 0))
       return bad(fmt::format("radius {}, mass {}, inertia {}: each must be positive", radius, mass,
                              inertia));
+    if (!is_count(in[q + 20], 4294967295.0)) return bad("its flags are not a 32-bit word");
     if (!is_count(in[q + 19], layout.materials - 1))
       return bad(fmt::format("material {} is not one of this configuration's {}", in[q + 19],
                              layout.materials));
@@ -73,6 +74,9 @@ std::string check_records(const std::vector<double>& records, const RecordLayout
       return bad(fmt::format("{} pair contacts do not fit the file", pairs));
     for (std::size_t k = 0; k < static_cast<std::size_t>(pairs) * (1 + dem::kHistoryWords); ++k)
       if (!std::isfinite(in[q + k])) return bad("a pair contact history is not finite");
+    for (std::size_t k = 0; k < static_cast<std::size_t>(pairs); ++k)
+      if (!is_count(in[q + k * (1 + dem::kHistoryWords)], 9007199254740992.0))
+        return bad("a contact partner's id is not a whole number");
     q += static_cast<std::size_t>(pairs) * (1 + dem::kHistoryWords);
     for (std::size_t c = 0; c < layout.contributors; ++c) {
       if (q >= size) return bad("the mesh state is cut short");

@@ -75,6 +75,13 @@ TEST_CASE("damaged checkpoint records are named, never trusted", "[io][checkpoin
     r[19] = 3;
     CHECK_THAT(io::check_records(r, layout()), Catch::Contains("material"));
   }
+  SECTION("flags or a partner id that no integer holds (found by fuzzing)") {
+    r[20] = 1.15e164;
+    CHECK_THAT(io::check_records(r, layout()), Catch::Contains("flags"));
+    r = two_records();
+    r[kPairCount + 1] = -5.2e33;
+    CHECK_THAT(io::check_records(r, layout()), Catch::Contains("partner"));
+  }
   SECTION("a particle far outside the domain") {
     r[1] = 5.0;
     CHECK_THAT(io::check_records(r, layout()), Catch::Contains("another set-up"));
