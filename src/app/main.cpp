@@ -74,7 +74,8 @@ int run(int argc, char** argv) {
                                " is empty: name a folder for the results (. for the working "
                                "folder)");
   const auto* scenario = scenarios::find(cfg.scenario());
-  scenarios::RunContext ctx{MPI_COMM_WORLD, opt.quiet, command_line(argc, argv)};
+  scenarios::RunContext ctx{
+      .comm = MPI_COMM_WORLD, .quiet = opt.quiet, .command_line = command_line(argc, argv)};
   if (opt.check) {
     if (rank == 0) std::fputs(cfg.describe().c_str(), stdout);
     // Then what a run would build (files it reads, particles, time step), when the scenario

@@ -34,7 +34,8 @@ std::optional<int> parse_cli(int argc, char** argv, const ScenarioList& scenario
       ->allow_extra_args(false)
       ->take_all();
   app.add_flag("--check", out.check, "Validate the config, print every value and exit");
-  app.add_flag("-q,--quiet", out.quiet, "Print only warnings and errors");
+  app.add_flag("-q,--quiet", out.quiet,
+               "No set-up or progress lines: only the result, warnings and errors");
   app.add_option("--help-config", out.help_config,
                  "Print the sections and keys of a scenario and exit")
       ->type_name("SCENARIO");

@@ -211,7 +211,7 @@ int impact_run(const config::Config& cfg, const RunContext& ctx) {
     summary.set("impact.incident_normal_speed_m_s", st.v_n);
     summary.set("impact.incident_tangential_speed_m_s", st.v_t);
     summary.write(dir.summary_json());
-    if (!ctx.quiet) {
+    if (!ctx.nested) {
       std::printf("pstac: impact at %.4g m/s, %.2f deg: e_n = %.4f, e_t = %.4f, spin = %.4g "
                   "rad/s, rebound angle = %.3f deg, contact %.4g s%s\n",
                   std::hypot(st.v_n, st.v_t), std::atan2(st.v_t, st.v_n) * 180.0 / dem::kPi,

@@ -127,7 +127,7 @@ PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
       profile.append({pile.profile_r[i], pile.profile_h[i]});
     profile.close();
     summary.write(dir.summary_json());
-    if (!ctx.quiet) {
+    if (!ctx.nested) {
       if (!poured)
         std::printf("pstac: the pour had not finished at the end of the run (%ld of %ld "
                     "particles inserted): no angle of repose; run longer\n",

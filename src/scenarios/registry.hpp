@@ -13,7 +13,8 @@ namespace pstac::scenarios {
 
 struct RunContext {
   MPI_Comm comm = MPI_COMM_WORLD;
-  bool quiet = false;
+  bool quiet = false;  // -q: no set-up or progress lines; the result line stays
+  bool nested = false; // a study's inner run: not even the result line
   std::vector<std::string> command_line;
 };
 

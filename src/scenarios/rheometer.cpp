@@ -314,7 +314,7 @@ RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
   if (cfg.has(R, "measured")) summary.set("measured_file", cfg.string(R, "measured"));
   if (root) {
     summary.write(dir.summary_json());
-    if (!ctx.quiet) {
+    if (!ctx.nested) {
       std::printf("pstac: flow energy %.4g mJ over %.2f mm of blade travel (tip speed %.0f mm/s, "
                   "%.2f rad/s, %.2f mm/s down)\n",
                   e * 1e3, (blade_bottom(t_start) - blade_bottom(t_end)) * 1e3, tip * 1e3,

@@ -154,7 +154,7 @@ struct Study {
       }
       const config::Config c = r > 0 ? load(path, ov, "pile") : probe;
       scenarios::RunContext sub = ctx;
-      sub.quiet = true;
+      sub.quiet = sub.nested = true;
       const scenarios::PileOutcome o = scenarios::pile_experiment(c, sub);
       if (!o.repose.valid)
         throw RunError(fmt::format("{} trial {} replicate {}: no pile to measure ({} settled "
@@ -357,7 +357,7 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                       ov.push_back(fmt::format("contact.{}.{}.v_max={}", st.pm, other, num(v)));
                     const config::Config c = st.load(rheo, ov, "rheometer");
                     scenarios::RunContext sub = ctx;
-                    sub.quiet = true;
+                    sub.quiet = sub.nested = true;
                     const scenarios::RheometerOutcome o = scenarios::rheometer_experiment(c, sub);
                     const EnergyMatch m = match_energy(o, meas);
                     target = m.measured;
@@ -418,7 +418,7 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   if (st.root) {
     io::write_text_atomic(avatar, avatar_ini(sources, rep, notes));
     io::write_json_atomic(st.dir / "calibration.json", summary);
-    if (!ctx.quiet) {
+    if (!ctx.nested) {
       std::printf("pstac: calibration %s: mu_pp = %s, mu_pv = %s, V_max = %.4g mm/s\n",
                   ok ? "converged" : "did NOT converge", num(mu_pp).c_str(), num(mu_pv).c_str(),
                   vmax * 1e3);

@@ -231,7 +231,9 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     if (st.root) {
       io::write_json_atomic(dir / "diagnosis.json", doc);
       io::write_text_atomic(dir / "diagnosis.md", diagnosis_markdown(doc));
-      st.say("answer: " + doc.value("summary", std::string()));
+      // The answer is the study's result line: -q keeps it.
+      if (!st.ctx.nested)
+        std::printf("pstac: diagnose: answer: %s\n", doc.value("summary", std::string()).c_str());
       st.say("report in " + dir.string() + " (diagnosis.md, diagnosis.json, residuals.csv)");
     }
     return code;

@@ -96,7 +96,7 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
         config::load(path, {fmt::format("insert.{}.count={}", ins, count), "output.dir=" + run_dir},
                      &scenarios::schema_of, ctx.comm);
     scenarios::RunContext sub = ctx;
-    sub.quiet = true;
+    sub.quiet = sub.nested = true;
     const scenarios::RheometerOutcome o = scenarios::rheometer_experiment(c, sub);
     Run r{f, count, {}, {}, {}};
     const double top = o.height.empty() ? 0.0 : o.height.front();

@@ -163,7 +163,7 @@ std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
                          "'");
       scenarios::RunContext ctx;
       ctx.comm = group_comm_;
-      ctx.quiet = true;
+      ctx.quiet = ctx.nested = true;
       const scenarios::Outputs o = s.measure(cfg, ctx);
       if (group_rank_ == 0) {
         row[0] = 1.0;

@@ -203,7 +203,7 @@ int synthesize(const config::Config& cfg, const scenarios::RunContext& ctx) {
   if (rank == 0) {
     io::write_text_atomic(cfg.string("synthesize", "measured"), text);
     io::write_json_atomic(cfg.string("synthesize", "truth"), truth);
-    if (!ctx.quiet)
+    if (!ctx.nested)
       std::printf("pstac: synthesize: %zu rows written to %s (truth in %s)\n", plan.rows.size(),
                   cfg.string("synthesize", "measured").c_str(),
                   cfg.string("synthesize", "truth").c_str());
