@@ -86,7 +86,8 @@ private:
     if (ec != std::errc() || end != digits.data() + digits.size() || digits.empty()) {
       fail(number, fmt::format("'{}' is not a number", field));
     }
-    if (!std::isfinite(value)) fail(number, fmt::format("'{}' is not a finite number", field));
+    if (options_.finite_only && !std::isfinite(value))
+      fail(number, fmt::format("'{}' is not a finite number", field));
     return value;
   }
 

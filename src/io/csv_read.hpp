@@ -21,6 +21,9 @@ struct NumericData {
 
 struct CsvReadOptions {
   bool header = false; // the first non-comment line names the columns (as in timeseries.csv)
+  // Input tables (measured data, motions) must hold numbers: nan and inf are errors. pstac's
+  // own outputs (timeseries.csv) write them for undefined values, so reading those allows them.
+  bool finite_only = false;
 };
 
 // Values are separated by commas or, in a line without commas, by whitespace. `#` starts a

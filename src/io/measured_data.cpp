@@ -230,7 +230,7 @@ MeasuredData parse_measured_data(std::string_view text, std::string_view source)
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
-  const NumericData num = parse_numeric_text(rows_text, source);
+  const NumericData num = parse_numeric_text(rows_text, source, {.finite_only = true});
   // NAME_u is the uncertainty (one standard deviation unless the metadata says otherwise) of
   // NAME; it must be in a unit of the same kind.
   for (std::size_t k = 0; k < d.columns.size(); ++k) {

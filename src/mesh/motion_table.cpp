@@ -55,6 +55,7 @@ std::string lower_trimmed(const std::string& s) {
 std::vector<MotionTableRow> read_motion_table(const std::string& path) {
   io::CsvReadOptions opt;
   opt.header = true;
+  opt.finite_only = true;
   const io::NumericData data = io::read_numeric_file(path, opt);
   static const char* want[] = {"time", "vx", "vy", "vz", "omega"};
   bool header_ok = data.header.size() == 5;

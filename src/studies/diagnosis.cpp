@@ -56,20 +56,27 @@ json data_json(const Study& st) {
   return list;
 }
 
-// Candidates the best cannot be told apart from: a parallel signature (screening) and a
-// held-out gain equal to the best's within the held-out chi2's own scatter.
+// Candidates the best cannot be told apart from: a held-out gain equal to the best's within
+// the held-out chi2's own scatter, for a candidate with a parallel signature (screening) or
+// one accepted too (both pass every test and predict the held-out points equally well:
+// choosing between them would be a forced pick).
 std::vector<std::size_t> confounded_with(const Study& st, std::size_t best) {
   std::vector<std::size_t> with;
   const double sd = std::sqrt(2.0 * static_cast<double>(st.held.size()));
-  for (const auto& p : st.confounded) {
-    const std::string a = p["a"], b = p["b"], name = st.in.cands[best].name;
-    const std::string other = a == name ? b : (b == name ? a : "");
-    for (std::size_t k = 0; !other.empty() && k < st.in.cands.size(); ++k)
-      if (st.in.cands[k].name == other && st.fits[k].ok && std::isfinite(st.heldout_gain[k]) &&
-          std::fabs(st.heldout_gain[best] - st.heldout_gain[k]) * st.held.size() <
-              st.in.gain_sigmas * sd)
-        with.push_back(k);
-  }
+  const std::string name = st.in.cands[best].name;
+  auto parallel = [&](std::size_t k) {
+    for (const auto& p : st.confounded)
+      if ((p["a"] == name && p["b"] == st.in.cands[k].name) ||
+          (p["b"] == name && p["a"] == st.in.cands[k].name))
+        return true;
+    return false;
+  };
+  for (std::size_t k = 0; k < st.in.cands.size(); ++k)
+    if (k != best && st.fits[k].ok && std::isfinite(st.heldout_gain[k]) &&
+        (parallel(k) || st.accepted[k]) &&
+        std::fabs(st.heldout_gain[best] - st.heldout_gain[k]) * st.held.size() <
+            st.in.gain_sigmas * sd)
+      with.push_back(k);
   return with;
 }
 
@@ -166,9 +173,12 @@ std::size_t decide(Study& st, json& doc) {
                            sep["value_si"].get<double>(), c.name, sep["prediction_a"].get<double>(),
                            names[0], sep["prediction_b"].get<double>(),
                            sep["difference_in_sigmas"].get<double>());
-  doc["summary"] = fmt::format("confounded: {} and {} explain the misfit equally (signatures "
-                               "parallel on these data); {}",
-                               c.name, fmt::join(names, ", "), sep_text);
+  const double n_held = static_cast<double>(st.held.size());
+  doc["summary"] = fmt::format(
+      "confounded: {} and {} explain the misfit equally (held-out chi2 gains {:.3g} and {:.3g}, "
+      "within their scatter {:.3g}); {}",
+      c.name, fmt::join(names, ", "), st.heldout_gain[best] * n_held,
+      st.heldout_gain[with[0]] * n_held, st.in.gain_sigmas * std::sqrt(2.0 * n_held), sep_text);
   return best;
 }
 

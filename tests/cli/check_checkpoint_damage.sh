@@ -3,7 +3,8 @@
 # file, and writes nothing: a quickstart run writes a checkpoint; then
 #  - 4 copies with 8 random bits flipped in the particle records (seeds 1-4),
 #  - a copy whose time attribute is NaN,
-#  - the intact checkpoint restarted into a domain its particles do not fit,
+#  - the intact checkpoint restarted into a domain its particles do not fit (a floor above
+#    the beads poured so far),
 # must each fail (non-zero exit) with the expected message. The intact one still restarts.
 # usage: check_checkpoint_damage.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
@@ -53,9 +54,9 @@ for seed in 1 2 3 4; do
 done
 expect_refusal "time attribute NaN" "checksum does not match" \
   --set restart.from="$work/nan_time.h5" --set output.dir="$work/rn"
-expect_refusal "another set-up (a domain 10 mm high)" "from another set-up" \
-  --set domain.hi=60mm,60mm,10mm --set restart.from="$work/a/checkpoint.h5" \
-  --set output.dir="$work/rd"
+expect_refusal "another set-up (the domain's floor raised to 20 mm)" "from another set-up" \
+  --set domain.lo=-60mm,-60mm,20mm --set insert.pour.base=0,0,21mm \
+  --set restart.from="$work/a/checkpoint.h5" --set output.dir="$work/rd"
 if run --set restart.from="$work/a/checkpoint.h5" --set output.dir="$work/ok" >"$work/ok.log" 2>&1; then
   echo "PASS  checkpoint: the intact file restarts"
 else

@@ -43,6 +43,13 @@ TEST_CASE("csv_read reads comma separated values with a header", "[io][csv]") {
   CHECK(std::isnan(d.blocks[0].rows[2][1]));
 }
 
+TEST_CASE("csv_read refuses nan and inf in input tables (finite_only)", "[io][csv]") {
+  for (const char* bad : {"nan", "inf", "-inf"})
+    CHECK_THROWS_WITH(io::parse_numeric_text(std::string("a [s], b [m]\n0, 1\n1, ") + bad + "\n",
+                                             "in.csv", {.header = true, .finite_only = true}),
+                      ContainsSubstring("in.csv:3:") && ContainsSubstring("not a finite number"));
+}
+
 TEST_CASE("csv_read of empty or comment-only text gives no blocks", "[io][csv]") {
   CHECK(io::parse_numeric_text("", "e").blocks.empty());
   CHECK(io::parse_numeric_text("# nothing\n\n  \n", "e").blocks.empty());
