@@ -43,6 +43,7 @@ std::string check_records(const std::vector<double>& records, const RecordLayout
   // A particle may have left through an open side by a step's travel; allow a margin of a
   // tenth of the box.
   const Vec3 margin = layout.domain.length() * 0.1;
+  const dem::Domain wide{layout.domain.lo - margin, layout.domain.hi + margin};
   for (std::size_t q = 0; q < size; ++n) {
     auto bad = [&](const std::string& what) {
       return fmt::format("particle record {} (word {}): {}", n, q, what);
@@ -61,7 +62,6 @@ std::string check_records(const std::vector<double>& records, const RecordLayout
     if (!is_count(in[q + 19], layout.materials - 1))
       return bad(fmt::format("material {} is not one of this configuration's {}", in[q + 19],
                              layout.materials));
-    const dem::Domain wide{layout.domain.lo - margin, layout.domain.hi + margin};
     if (!wide.inside(x))
       return bad(fmt::format("position ({:.4g}, {:.4g}, {:.4g}) m lies outside this "
                              "configuration's [domain]: the checkpoint is from another set-up",
