@@ -10,35 +10,22 @@ namespace pstac::dem {
 
 namespace {
 
-// Packs one particle into a fixed record of doubles so that a single Gatherv moves it.
-constexpr int kRecord = 11; // gid, x(3), v(3), radius, mass, material, flags
+// One particle as a fixed record of doubles, so that a single Gatherv moves them all:
+// gid, x(3), v(3), radius, mass, material, flags. gids stay below 2^53, so a double carries
+// them exactly.
+constexpr int kRecord = 11;
 
-} // namespace
+void pack_record(const ParticleStore& P, std::size_t i, std::vector<double>& send) {
+  send.insert(send.end(), {static_cast<double>(P.gid[i]), P.x[i].x, P.x[i].y, P.x[i].z, P.v[i].x,
+                           P.v[i].y, P.v[i].z, P.radius[i], P.mass[i],
+                           static_cast<double>(P.material[i]), static_cast<double>(P.flags[i])});
+}
 
-namespace {
-
-GatheredParticles gather_if(const Solver& solver, int root, const Vec3* lo, const Vec3* hi) {
-  MPI_Comm comm = solver.comm();
+// Collects every rank's records on `root` (every rank for root = -1), ordered by gid.
+GatheredParticles gather_records(const std::vector<double>& send, MPI_Comm comm, int root) {
   int rank = 0, nranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &nranks);
-  const auto& P = solver.particles;
-  const auto& owned = solver.owned_indices();
-  std::vector<double> send;
-  send.reserve(owned.size() * kRecord);
-  for (const std::int32_t i : owned) {
-    if (lo) {
-      const Vec3& x = P.x[i];
-      const double r = P.radius[i];
-      if (x.x + r < lo->x || x.y + r < lo->y || x.z + r < lo->z || x.x - r > hi->x ||
-          x.y - r > hi->y || x.z - r > hi->z)
-        continue;
-    }
-    // gids stay below 2^53, so a double carries them exactly.
-    send.insert(send.end(), {static_cast<double>(P.gid[i]), P.x[i].x, P.x[i].y, P.x[i].z, P.v[i].x,
-                             P.v[i].y, P.v[i].z, P.radius[i], P.mass[i],
-                             static_cast<double>(P.material[i]), static_cast<double>(P.flags[i])});
-  }
   const int mine = static_cast<int>(send.size());
   std::vector<int> counts(nranks), displs(nranks, 0);
   if (root < 0)
@@ -74,7 +61,32 @@ GatheredParticles gather_if(const Solver& solver, int root, const Vec3* lo, cons
   return g;
 }
 
+GatheredParticles gather_if(const Solver& solver, int root, const Vec3* lo, const Vec3* hi) {
+  const auto& P = solver.particles;
+  const auto& owned = solver.owned_indices();
+  std::vector<double> send;
+  send.reserve(owned.size() * kRecord);
+  for (const std::int32_t i : owned) {
+    if (lo) {
+      const Vec3& x = P.x[i];
+      const double r = P.radius[i];
+      if (x.x + r < lo->x || x.y + r < lo->y || x.z + r < lo->z || x.x - r > hi->x ||
+          x.y - r > hi->y || x.z - r > hi->z)
+        continue;
+    }
+    pack_record(P, static_cast<std::size_t>(i), send);
+  }
+  return gather_records(send, solver.comm(), root);
+}
+
 } // namespace
+
+GatheredParticles gather_store(const ParticleStore& owned, MPI_Comm comm, int root) {
+  std::vector<double> send;
+  send.reserve(owned.size() * kRecord);
+  for (std::size_t i = 0; i < owned.size(); ++i) pack_record(owned, i, send);
+  return gather_records(send, comm, root);
+}
 
 ParticleStore owned_particles(const Solver& solver) {
   ParticleStore out;

@@ -27,6 +27,10 @@ struct GatheredParticles {
 // part of the particles on each rank: never loop over solver.particles for global answers.
 GatheredParticles gather_owned(const Solver& solver, int root = 0);
 
+// The same from a store that holds only this rank's owned particles (e.g. the GPU stepper's
+// download, RunState::owned()), over `comm`.
+GatheredParticles gather_store(const ParticleStore& owned, MPI_Comm comm, int root = 0);
+
 // This rank's owned particles in a store of their own (no ghosts), e.g. for snapshots or to
 // hand them to another backend. Not collective.
 ParticleStore owned_particles(const Solver& solver);

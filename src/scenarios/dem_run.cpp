@@ -8,6 +8,7 @@
 #include "scenarios/dem_device.hpp"
 #include "scenarios/dem_run_record.hpp"
 #include "scenarios/restart_source.hpp"
+#include "scenarios/work_ahead.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +63,8 @@ void report_shortfall(const dem::Solver& solver, bool root) {
 
 DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup& setup,
                      const io::RunDirectory& dir, io::Summary& summary,
-                     const std::function<void()>& after_step) {
+                     const std::function<void()>& after_step,
+                     const std::function<bool(const RunState&)>& stop_when) {
   dem::Solver& solver = *setup.solver;
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
@@ -120,6 +122,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   recorder.sample(state);
   recorder.snapshot(state);
   long repartitions = 0;
+  bool stopped_early = false;
   for (long s = solver.steps; s < end_step;) {
     long n = 1;
     if (device && !after_step) { // a per-step probe needs the state after every step
@@ -137,9 +140,18 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
                     solver.steps, solver.balance().last_before, solver.balance().last_after);
     }
     particle_steps += static_cast<double>(state.count()) * n;
-    if (solver.steps % every.timeseries == 0) recorder.sample(state);
+    const bool sampled = solver.steps % every.timeseries == 0;
+    if (sampled) recorder.sample(state);
     if (every.snapshots > 0 && solver.steps % every.snapshots == 0) recorder.snapshot(state);
-    progress.update(solver.steps, solver.time, std::to_string(state.count()) + " particles");
+    if (sampled && stop_when && stop_when(state)) {
+      stopped_early = s < end_step;
+      break;
+    }
+    if (progress.due())
+      progress.update(solver.steps, solver.time, std::to_string(state.count()) + " particles",
+                      particle_steps,
+                      particle_steps_ahead(solver.inserters(), static_cast<double>(state.count()),
+                                           solver.time, end_time, dt));
   }
   if (solver.steps % every.timeseries != 0) recorder.sample(state);
   if (every.snapshots == 0 || solver.steps % every.snapshots != 0) recorder.snapshot(state);
@@ -158,6 +170,7 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   DemRunResult res;
   res.wall_seconds = progress.elapsed();
   res.steps = solver.steps;
+  res.stopped_early = stopped_early;
   res.particle_steps_per_second = particle_steps / std::max(res.wall_seconds, 1e-9);
   summarise_run(summary, cfg, setup, state, res.wall_seconds, res.particle_steps_per_second,
                 ctx.comm);

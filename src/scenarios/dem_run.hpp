@@ -12,10 +12,13 @@
 
 namespace pstac::scenarios {
 
+class RunState;
+
 struct DemRunResult {
   double wall_seconds = 0.0;
   long steps = 0;
   double particle_steps_per_second = 0.0;
+  bool stopped_early = false; // `stop_when` ended the run before its duration
 };
 
 // Creates the run directory, writes config.ini and provenance.json, runs the solver to the
@@ -23,9 +26,13 @@ struct DemRunResult {
 // snapshot_interval, last), and fills the common part of `summary` (not yet written).
 // `after_step`, if given, is called on every rank after every step (a probe that needs each
 // step, such as the rheometer's energy integral; it must not call collectives unless every
-// rank does). A solver that already ran continues from its time for setup.duration more.
+// rank does). `stop_when`, if given, is called on every rank at every timeseries sample and
+// ends the run there when it returns true; it may call collectives and must answer the same
+// on every rank (e.g. a pile that has come to rest). A solver that already ran continues
+// from its time for setup.duration more.
 DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup& setup,
                      const io::RunDirectory& dir, io::Summary& summary,
-                     const std::function<void()>& after_step = {});
+                     const std::function<void()>& after_step = {},
+                     const std::function<bool(const RunState&)>& stop_when = {});
 
 } // namespace pstac::scenarios

@@ -9,7 +9,9 @@
 #include "io/timeseries_csv.hpp"
 #include "scenarios/dem_check.hpp"
 #include "scenarios/dem_run.hpp"
+#include "scenarios/dem_run_record.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <mpi.h>
@@ -43,19 +45,31 @@ config::Schema make_schema() {
         1),
       k("fit_high", config::Dim::None, "0.85", "Upper end of the flank fit, fraction of height.", 0,
         1),
+      k("rest_check_interval", config::Dim::Time, "0",
+        "Once the pour has finished, measure the pile this often and end the run when its angle "
+        "has changed by less than rest_tolerance since the last check (0: measure only at the "
+        "end of the duration, which is then the limit).",
+        0, 1e9),
+      k("rest_tolerance", config::Dim::Angle, "0.2deg",
+        "The pile is at rest when its angle stayed within this band for rest_checks intervals.", 0,
+        1.5),
+      k("rest_checks", config::Dim::None, "2",
+        "Consecutive intervals the angle must stay within rest_tolerance (a creeping pile can "
+        "pause for one interval between avalanches).",
+        1, 100),
   };
   return s;
 }
 
-// Rank 0 measures the whole pile; the others return an empty (invalid) result and no mass.
-dem::ReposeResult measure_pile(const config::Config& cfg, const dem::Solver& solver,
+// Rank 0 measures the whole pile from the gathered particles; the others get an empty
+// (invalid) result and no mass.
+dem::ReposeResult measure_pile(const config::Config& cfg, const dem::GatheredParticles& P,
                                double& pile_mass) {
   std::vector<Vec3> x;
   std::vector<double> r;
   pile_mass = 0.0;
   const double vmax = cfg.real("pile", "settled_speed");
   const double base = cfg.real("pile", "base_z");
-  const dem::GatheredParticles P = dem::gather_owned(solver, 0);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if ((P.flags[i] & dem::kFixed) || norm(P.v[i]) > vmax || P.x[i].z < base) continue;
     x.push_back(P.x[i]);
@@ -91,26 +105,85 @@ void broadcast_scalars(dem::ReposeResult& r, double& pile_mass, MPI_Comm comm) {
   MPI_Bcast(r.sector_deg.data(), n, MPI_DOUBLE, 0, comm);
 }
 
+// Whether every inserter has placed all its particles (the same answer on every rank).
+bool pour_finished(const dem::Solver& solver) {
+  for (const auto& ins : solver.inserters())
+    if (!ins.finished()) return false;
+  return true;
+}
+
+// The rest check of [pile] rest_check_interval: after the pour, the pile is measured at that
+// interval; it is at rest when its last rest_checks + 1 measurements lie within a band of
+// rest_tolerance. A pure Coulomb slider (the thesis model) cannot hold a static tangential
+// force, so such a pile creeps and may never pass: the run then ends at its duration with
+// at_rest = false.
+struct RestCheck {
+  double interval = 0.0, tolerance = 0.0;
+  std::size_t checks = 2;
+  double next = 0.0, band = -1.0;
+  std::vector<double> angles; // the last checks + 1 valid measurements
+  bool at_rest = false;
+
+  bool operator()(const config::Config& cfg, const RunState& state, MPI_Comm comm, bool print) {
+    const dem::Solver& solver = state.solver();
+    if (interval <= 0.0 || solver.time + 1e-12 < next || !pour_finished(solver)) return false;
+    next = solver.time + interval;
+    double mass = 0.0;
+    dem::ReposeResult r = measure_pile(cfg, dem::gather_store(state.owned(), comm, 0), mass);
+    broadcast_scalars(r, mass, comm);
+    if (!r.valid)
+      angles.clear();
+    else
+      angles.push_back(r.angle_deg);
+    if (angles.size() > checks + 1) angles.erase(angles.begin());
+    band = angles.size() == checks + 1 ? *std::max_element(angles.begin(), angles.end()) -
+                                             *std::min_element(angles.begin(), angles.end())
+                                       : -1.0;
+    at_rest = band >= 0.0 && band < tolerance;
+    if (print) {
+      if (!r.valid)
+        std::printf("pstac: rest check at t = %.4g s: no pile to measure yet\n", solver.time);
+      else if (band < 0.0)
+        std::printf("pstac: rest check at t = %.4g s: %.2f deg\n", solver.time, r.angle_deg);
+      else
+        std::printf("pstac: rest check at t = %.4g s: %.2f deg (within %.3f deg over %zu "
+                    "checks)%s\n",
+                    solver.time, r.angle_deg, band, checks, at_rest ? ": at rest" : "");
+    }
+    return at_rest;
+  }
+};
+
 PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
   DemSetup setup = build_dem(cfg, ctx.comm);
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
   io::Summary summary;
-  const DemRunResult run = run_dem(cfg, ctx, setup, dir, summary);
-
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
+  RestCheck rest;
+  rest.interval = cfg.real("pile", "rest_check_interval");
+  rest.tolerance = cfg.real("pile", "rest_tolerance") * 180.0 / M_PI;
+  rest.checks = static_cast<std::size_t>(cfg.real("pile", "rest_checks"));
+  const bool chatty = rank == 0 && !ctx.quiet && !ctx.nested;
+  const auto at_rest = [&](const RunState& state) { return rest(cfg, state, ctx.comm, chatty); };
+  const DemRunResult run = run_dem(cfg, ctx, setup, dir, summary, {}, at_rest);
+
   double pile_mass = 0.0;
-  dem::ReposeResult pile = measure_pile(cfg, *setup.solver, pile_mass);
+  dem::ReposeResult pile = measure_pile(cfg, dem::gather_owned(*setup.solver, 0), pile_mass);
   // A pile still being poured has no angle of repose yet.
   long requested = 0, inserted = 0;
-  bool poured = true;
   for (const auto& ins : setup.solver->inserters()) {
-    poured = poured && ins.finished();
     requested += ins.requested();
     inserted += ins.inserted();
   }
+  const bool poured = pour_finished(*setup.solver);
   if (!poured) pile.valid = false;
   summary.set("repose.pour_finished", poured);
+  summary.set("repose.measured_at_s", setup.solver->time);
+  if (rest.interval > 0.0) {
+    summary.set("repose.at_rest", run.stopped_early && rest.at_rest);
+    summary.set("repose.rest_band_deg", rest.band);
+  }
   summary.set("repose.valid", pile.valid);
   summary.set("repose.angle_deg", pile.angle_deg);
   summary.set("repose.std_deg", pile.std_deg);
@@ -132,11 +205,17 @@ PileOutcome run_pile(const config::Config& cfg, const RunContext& ctx) {
         std::printf("pstac: the pour had not finished at the end of the run (%ld of %ld "
                     "particles inserted): no angle of repose; run longer\n",
                     inserted, requested);
-      else if (pile.valid)
+      else if (pile.valid) {
         std::printf("pstac: angle of repose %.2f deg (sector spread %.2f deg, standard error "
-                    "%.2f deg) from %d particles\n",
-                    pile.angle_deg, pile.std_deg, pile.stderr_deg, pile.particles);
-      else
+                    "%.2f deg) from %d particles at t = %.4g s\n",
+                    pile.angle_deg, pile.std_deg, pile.stderr_deg, pile.particles,
+                    setup.solver->time);
+        if (rest.interval > 0.0 && !(run.stopped_early && rest.at_rest))
+          std::printf("pstac: warning: the pile had not come to rest by the end of the run (its "
+                      "angle moved within %.3g deg over the last checks, tolerance %.3g deg): "
+                      "the angle may still change; run longer\n",
+                      rest.band, rest.tolerance);
+      } else
         std::printf("pstac: no pile to measure (%d settled particles): see summary.json\n",
                     pile.particles);
       std::printf("pstac: results in %s\n", dir.root().c_str());

@@ -28,6 +28,8 @@ endfunction()
 if(TARGET pstac)
   pstac_script_test("cli/pile_run_directory" check_pile_run.sh pile_run unit 400
                     SKIP_RETURN_CODE 77)
+  # The rest check: a pile with a tangential spring ends at rest, a pure-slider pile creeps.
+  pstac_script_test("cli/pile_rest_check" check_pile_rest.sh pile_rest unit 400)
   # Moving meshes on 1, 2 and 4 ranks: the same particles and mesh force history.
   pstac_script_test("cli/mesh_rank_independence" check_mesh_rank_independence.sh mesh_ranks mpi 600)
   # A force-controlled piston on 1 and 2 ranks: statistics agree (trajectories need not).

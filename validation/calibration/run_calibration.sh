@@ -17,7 +17,10 @@ cd "$work"
 # rank count (1 rank reproduces the 2-rank angles to 6 digits: no independent realization).
 ranks=${PSTAC_CAL_RANKS:-2}
 args=(--set output.dir=study)
-if [[ $size == reduced ]]; then args+=(--set calibrate.replicates=8); fi
+# The reduced case brackets mu_pp in [0.3, 0.8] instead of the config's [0.3, 1.5]: above about
+# 0.78 the reduced VE1 angle is on a plateau (26.7-27.1 deg, far above the target), where the wide
+# bracket spends 3 of its 7 VE1 trials (24 of its 72 runs). The full case keeps the wide bracket.
+if [[ $size == reduced ]]; then args+=(--set calibrate.replicates=8 --set calibrate.mu_pp_hi=0.8); fi
 if [[ -n ${PSTAC_CAL_TIMESTEP_FRACTION:-} ]]; then
   for ve in 1 2; do
     sed -e "s|^include = \.\./|include = $src/config/|" \
