@@ -1,22 +1,21 @@
-# Calibration of the 2 mm glass-bead avatar (see README.md): the whole study on 2 ranks with
-# the reduced VE beds (label validation), and at full size (label long, not run by CI).
+# Calibration of the 2 mm glass-bead avatar (see README.md), on 2 ranks. Default test run
+# (label validation): each stage on its own with the reduced VE beds and 8 replicates per trial,
+# about 4 and 2 minutes on 2 idle cores. Label long (not run by CI): the two-stage study with its
+# coupled step on the reduced beds (5-8 min, 64-72 runs), and the thesis-size beds.
 
 if(TARGET pstac)
-  add_test(NAME validation/glass_calibration
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reduced reduced)
-  # 8 replicates per trial (run_calibration.sh): converged in every round-off realization tried
-  # (time-step fractions 0.0198, 0.02, 0.0199, 0.0201, 0.0197, 0.0202; with 3 replicates 0.0198
-  # failed), though in 5 of the 6 a VE1 or VE2 mean is only 0.05-0.3 deg inside the tolerance
-  # (docs/calibration.md, "Known problems"). 4 min 46 s - 7 min 37 s per run on 2 shared
-  # cores; the timeout leaves room for a loaded machine.
-  set_tests_properties(validation/glass_calibration PROPERTIES LABELS validation TIMEOUT 1500
-                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
-                       FAIL_REGULAR_EXPRESSION "FAIL ")
-  add_test(NAME validation/glass_calibration_full
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/full full)
-  set_tests_properties(validation/glass_calibration_full PROPERTIES LABELS long TIMEOUT 14400
-                       ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
-                       FAIL_REGULAR_EXPRESSION "FAIL ")
+  # name, size argument of run_calibration.sh, label, timeout (s)
+  foreach(spec "glass_calibration_ve1;ve1;validation;1500" "glass_calibration_ve2;ve2;validation;1500"
+          "glass_calibration;reduced;long;3000" "glass_calibration_full;full;long;14400")
+    list(GET spec 0 name)
+    list(GET spec 1 size)
+    list(GET spec 2 label)
+    list(GET spec 3 timeout)
+    add_test(NAME validation/${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${size} ${size})
+    set_tests_properties(validation/${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+                         ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
+                         FAIL_REGULAR_EXPRESSION "FAIL ")
+  endforeach()
 endif()

@@ -26,6 +26,9 @@ def main():
     for stage, key, col in (("ve1", "mu_pp", "mu_pp"), ("ve2", "mu_pv", "mu_pv")):
         st = summary["stages"][key]
         target, tol = st["target"], st["tolerance"]
+        if st["evaluations"] == 0:  # fixed in the study config (a one-stage test)
+            print(f"SKIP  {key} = {st['value']:.4f}: fixed in the study config, not calibrated")
+            continue
         # The accepted trial: the stage's value, and for VE2 the final mu_pp too (the coupled
         # step runs VE2 at several mu_pp).
         sel = [r for r in rows if r["stage"] == stage and
