@@ -31,6 +31,8 @@ def read(path):
 
 def plot_test4(directory, out_dir, material):
     sim = read(os.path.join(directory, f"test4_{material}_sim.csv"))
+    micro_path = os.path.join(directory, f"test4_microslip_{material}_sim.csv")
+    micro = read(micro_path) if os.path.exists(micro_path) else None
     if sim is None:
         return None
     panels = [
@@ -41,6 +43,9 @@ def plot_test4(directory, out_dir, material):
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
     for ax, (col, rigid, ref_name, label) in zip(axes, panels):
         ax.plot(sim["angle_deg"], sim[col], "-", color="C0", label="pstac Hertz + Mindlin")
+        if micro is not None:
+            ax.plot(micro["angle_deg"], micro[col], "-", color="C2", lw=1,
+                    label="pstac Hertz + micro-slip")
         ax.plot(sim["angle_deg"], sim[rigid], "--", color="0.5", lw=1,
                 label="rigid body (slide / roll limits)")
         ref = read(os.path.join(directory, f"test4_{material}_ref_{ref_name}.csv"))

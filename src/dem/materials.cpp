@@ -132,9 +132,11 @@ void add_material_schema(config::Schema& schema) {
   put(c, choice("normal", {"linear", "hertz"},
                 "Normal law: linear spring-dashpot (thesis eqs. 6.1-6.3) or Hertz with "
                 "restitution-matched damping."));
-  put(c, choice("tangential", {"slider", "history"},
-                "Tangential law: pure Coulomb slider (thesis eq. 6.4) or spring with history "
-                "(Cundall-Strack; Mindlin stiffness with hertz)."));
+  put(c, choice("tangential", {"slider", "history", "microslip"},
+                "Tangential law: pure Coulomb slider (thesis eq. 6.4), spring with history "
+                "(Cundall-Strack; Mindlin stiffness with hertz), or Mindlin-Deresiewicz "
+                "micro-slip (stiffness falling towards the Coulomb limit, Masing unloading; CPU "
+                "backend only)."));
   put(c, choice("rolling", {"none", "constant", "elastic_plastic"},
                 "Rolling resistance: none, constant directional torque, or elastic-plastic "
                 "spring-dashpot (Ai et al. 2011)."));
@@ -204,9 +206,10 @@ MaterialTable build_material_table(const config::Config& cfg) {
     PairParams p;
     p.normal = pick<NormalLaw>(cfg, s, "normal",
                                {{"linear", NormalLaw::Linear}, {"hertz", NormalLaw::Hertz}});
-    p.tangential = pick<TangentialLaw>(
-        cfg, s, "tangential",
-        {{"slider", TangentialLaw::Slider}, {"history", TangentialLaw::History}});
+    p.tangential = pick<TangentialLaw>(cfg, s, "tangential",
+                                       {{"slider", TangentialLaw::Slider},
+                                        {"history", TangentialLaw::History},
+                                        {"microslip", TangentialLaw::MicroSlip}});
     p.rolling = pick<RollingLaw>(cfg, s, "rolling",
                                  {{"none", RollingLaw::None},
                                   {"constant", RollingLaw::ConstantTorque},

@@ -48,11 +48,11 @@ std::size_t unpack_state(const double* in, ParticleStore& p) {
 
 void pack_history(const ContactHistory& h, std::vector<double>& out) {
   out.insert(out.end(), {h.tangential.x, h.tangential.y, h.tangential.z, h.rolling.x, h.rolling.y,
-                         h.rolling.z});
+                         h.rolling.z, h.microslip.x, h.microslip.y, h.microslip.z});
 }
 
 ContactHistory unpack_history(const double* in) {
-  return {{in[0], in[1], in[2]}, {in[3], in[4], in[5]}};
+  return {{in[0], in[1], in[2]}, {in[3], in[4], in[5]}, {in[6], in[7], in[8]}};
 }
 
 void pack_migrant(const ParticleStore& p, std::size_t i, std::span<const ContactHistory> walls,

@@ -16,7 +16,7 @@ namespace pstac::dem {
 // are those of the last evaluation: a restart continues with them instead of re-evaluating
 // at the full-step velocity, which would change the next half-kick.
 constexpr int kStateWords = 21;
-constexpr int kHistoryWords = 6;
+constexpr int kHistoryWords = 9;
 static_assert(sizeof(ContactHistory) == kHistoryWords * sizeof(double));
 
 // Appends particle i's state, with its position moved by `shift` (a periodic image).

@@ -24,7 +24,7 @@ Solver::Solver(MPI_Comm comm, Domain domain, MaterialTable materials, std::vecto
   list_.mode = settings_.rebuild;
   list_.interval = settings_.rebuild_interval;
   for (const PairParams& p : materials_.pairs)
-    need_history_ = need_history_ || p.tangential == TangentialLaw::History ||
+    need_history_ = need_history_ || has_tangential_spring(p.tangential) ||
                     p.rolling == RollingLaw::ElasticPlastic;
   wall_force_.assign(walls_.size(), Vec3{});
 }

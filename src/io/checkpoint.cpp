@@ -15,8 +15,8 @@ namespace pstac::io {
 namespace {
 
 // Format version: bump when the record layout (dem/particle_record.hpp) changes. 3: with a
-// checksum.
-constexpr std::int64_t kVersion = 3;
+// checksum; 4: contact history of 9 words (the micro-slip branch state).
+constexpr std::int64_t kVersion = 4;
 
 void write_doubles(hid_t file, const std::string& name, const std::vector<double>& v) {
   H5Handle d = h5::create_dataset(file, name, H5T_IEEE_F64LE, v.size(), 1);

@@ -17,7 +17,7 @@ MeshBody::MeshBody(std::string name, TriMesh reference, int material,
   // decides for particle pairs): the thesis' slider needs none.
   for (int m = 0; m < materials_.count(); ++m) {
     const dem::PairParams& pp = materials_.pair(m, material_);
-    need_history_ = need_history_ || pp.tangential == dem::TangentialLaw::History ||
+    need_history_ = need_history_ || dem::has_tangential_spring(pp.tangential) ||
                     pp.rolling == dem::RollingLaw::ElasticPlastic;
   }
   torque_point_ref_ = motion_->pose().pivot;

@@ -64,8 +64,8 @@ void MeshContactHistory::take(const std::unordered_set<std::int64_t>& gids,
     auto& w = springs[it->first.gid];
     put_feature(it->first.feature, w);
     const dem::ContactHistory& h = it->second.h;
-    w.insert(w.end(), {static_cast<double>(it->second.stamp), h.tangential.x, h.tangential.y,
-                       h.tangential.z, h.rolling.x, h.rolling.y, h.rolling.z});
+    w.push_back(static_cast<double>(it->second.stamp));
+    dem::pack_history(h, w);
     it = springs_.erase(it);
   }
   for (const std::int64_t gid : gids) {
@@ -92,7 +92,7 @@ void MeshContactHistory::put(std::int64_t gid, std::span<const double> words) {
   for (std::size_t k = 0; k < n; ++k, in += kSpringWords) {
     Spring& s = springs_[Key{gid, get_feature(in)}];
     s.stamp = static_cast<long>(in[2]);
-    s.h = {{in[3], in[4], in[5]}, {in[6], in[7], in[8]}};
+    s.h = dem::unpack_history(in + 3);
   }
   if (*in++ != 0.0) {
     Last& l = last_[gid];

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dem/contact/contact_types.hpp"
+#include "dem/particle_record.hpp"
 #include "mesh/mesh_contacts.hpp"
 
 #include <cstdint>
@@ -53,7 +54,7 @@ private:
       return static_cast<std::size_t>(h ^ (h >> 29));
     }
   };
-  static constexpr std::size_t kSpringWords = 9; // feature (2), stamp, history (6)
+  static constexpr std::size_t kSpringWords = 3 + dem::kHistoryWords; // feature (2), stamp, history
   struct Spring {
     dem::ContactHistory h{};
     long stamp = 0;

@@ -246,6 +246,15 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
   why = "this pstac was built without CUDA (configure where nvcc is found, "
         "PSTAC_ENABLE_CUDA=ON)";
 #endif
+  // The micro-slip law's branch state (ContactHistory::microslip) has no device storage yet.
+  {
+    const dem::MaterialTable& mt = solver.materials();
+    for (const dem::PairParams& pp : mt.pairs)
+      if (pp.defined && pp.tangential == dem::TangentialLaw::MicroSlip)
+        why = "tangential = microslip is not on the device yet (its branch state has no device "
+              "storage); use backend = cpu";
+  }
+
   for (const auto& c : solver.contributors()) {
     if (!why.empty()) break;
     const auto* body = dynamic_cast<const mesh::MeshBody*>(c.get());

@@ -80,6 +80,25 @@ std::vector<std::size_t> confounded_with(const Study& st, std::size_t best) {
   return with;
 }
 
+// Among the best and the candidates it is confounded with by held-out gain, the one whose BIC
+// is lower than every other's by more than bic_decisive (the training points tell them apart
+// although the held-out ones cannot); cands.size() when none is (or the rule is off). A pair
+// confounded by parallel signatures is decided the same way only if both were accepted.
+std::size_t bic_decides(const Study& st, std::size_t best, const std::vector<std::size_t>& with) {
+  const std::size_t none = st.in.cands.size();
+  if (with.empty() || st.in.bic_decisive <= 0.0) return none;
+  std::vector<std::size_t> group = with;
+  group.push_back(best);
+  for (std::size_t k : group)
+    if (!st.accepted[k]) return none;
+  std::size_t low = group[0];
+  for (std::size_t k : group)
+    if (st.fits[k].bic < st.fits[low].bic) low = k;
+  for (std::size_t k : group)
+    if (k != low && st.fits[k].bic - st.fits[low].bic <= st.in.bic_decisive) return none;
+  return low;
+}
+
 // Nothing held out: no cause can be named; the candidates that can meet the data are listed
 // with their strengths, best fit first.
 void list_explanations(const Study& st, json& doc) {
@@ -141,10 +160,27 @@ std::size_t decide(Study& st, json& doc) {
                           st.chi2_all / st.dof, st.p_misfit);
     return best;
   }
+  std::vector<std::size_t> with = confounded_with(st, best);
+  std::string bic_note;
+  if (const std::size_t pick = bic_decides(st, best, with); pick != n) {
+    double margin = INFINITY;
+    for (std::size_t k : with)
+      if (k != pick) margin = std::min(margin, st.fits[k].bic - st.fits[pick].bic);
+    if (pick != best) margin = std::min(margin, st.fits[best].bic - st.fits[pick].bic);
+    std::vector<std::string> others;
+    for (std::size_t k : with)
+      if (k != pick) others.push_back(st.in.cands[k].name);
+    if (pick != best) others.push_back(st.in.cands[best].name);
+    bic_note = fmt::format(" ({} predicts the held-out points as well, but its BIC is higher by "
+                           "{:.3g} or more, above bic_decisive = {:.3g})",
+                           fmt::join(others, ", "), margin, st.in.bic_decisive);
+    doc["decided_by_bic_over"] = others;
+    best = pick;
+    with.clear();
+  }
   const Candidate& c = st.in.cands[best];
   const Fit& f = st.fits[best];
   doc["cause"] = c.name;
-  const std::vector<std::size_t> with = confounded_with(st, best);
   if (with.empty()) {
     doc["answer"] = "named";
     doc["summary"] =
@@ -156,6 +192,7 @@ std::size_t decide(Study& st, json& doc) {
                           st.heldout_gain[best])
             : fmt::format("{}: switched on; held-out error falls by {:.3g} per point", c.name,
                           st.heldout_gain[best]);
+    doc["summary"] = doc["summary"].get<std::string>() + bic_note;
     return best;
   }
   std::vector<std::string> names;

@@ -38,6 +38,12 @@ config::Schema make_diagnosis_schema() {
                   "Held-out chi2 gain needed, in units of sqrt(2 n_heldout) (the scatter of "
                   "the held-out chi2 of a right model).",
                   0, 10),
+      config::key("bic_decisive", Type::Real, Dim::None, "10",
+                  "Two accepted candidates that predict the held-out points equally well are "
+                  "told apart when one's BIC is lower than the other's by more than this "
+                  "(10: 'very strong' on Kass and Raftery's scale); 0: never, they are "
+                  "confounded.",
+                  0, 1e6),
       config::choice("interval", {"profile", "wald"}, "profile",
                      "Interval of the strength: profile likelihood (refits) or Wald (cheap)."),
       config::key("fd_step", Type::Real, Dim::None, "0.001",
@@ -240,6 +246,7 @@ DiagnosisInputs read_diagnosis_inputs(const config::Config& cfg, MPI_Comm comm) 
   in.confidence = cfg.real("diagnose", "confidence");
   in.confounding = cfg.real("diagnose", "confounding");
   in.gain_sigmas = cfg.real("diagnose", "gain_sigmas");
+  in.bic_decisive = cfg.real("diagnose", "bic_decisive");
   in.holdout = cfg.real("diagnose", "holdout");
   in.interval = cfg.string("diagnose", "interval");
   in.permutations = static_cast<int>(cfg.integer("diagnose", "permutations"));

@@ -21,7 +21,8 @@ struct DiagnosisInputs {
   std::vector<FitParam> probe;   // extra conditions for the separating-measurement probe
   std::vector<Candidate> cands;  // the catalogue
   std::vector<double> fractions; // screening strengths, fractions in (0, 1]
-  double alpha = 0.05, confidence = 0.95, confounding = 0.95, gain_sigmas = 2.0;
+  double alpha = 0.05, confidence = 0.95, confounding = 0.95, gain_sigmas = 2.0,
+         bic_decisive = 10.0;
   double holdout = 0.3, probe_extend = 0.5;
   std::string interval = "profile";
   int permutations = 2000, probe_points = 9;

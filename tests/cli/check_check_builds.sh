@@ -31,7 +31,7 @@ else
 fi
 "$exe" "$src/config/quickstart.ini" --check --set output.dir="$work/never" >"$work/good.log" 2>&1
 rc=$?
-if [[ $rc == 0 ]] && grep -q "pstac: check: dt = .* steps to t = 2.5 s" "$work/good.log" &&
+if [[ $rc == 0 ]] && grep -q "pstac: check: dt = .* steps to t = 6 s" "$work/good.log" &&
   [[ ! -e "$work/never" ]]; then
   echo "PASS  --check on the quickstart: $(grep 'pstac: check:' "$work/good.log")"
 else

@@ -310,7 +310,8 @@ void test3(Report& rep) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Test 4: oblique impacts, Hertz + Mindlin tangential spring with history.
+// Test 4: oblique impacts, Hertz + Mindlin tangential spring with history, and the same with
+// the micro-slip law (Mindlin–Deresiewicz stiffness reduction, Masing unloading).
 
 struct Oblique {
   double e_t;     // tangential restitution of the centre, v_t'/v_t
@@ -349,7 +350,12 @@ Oblique rigid_sliding(double angle_deg, double speed, double mu, double e, doubl
   return o;
 }
 
-void test4(Report& rep, const std::string& data_dir, const std::string& out_dir) {
+// `law` History gives the case names test4/MATERIAL/..., MicroSlip test4-microslip/MATERIAL/...
+// Below the sliding regime, where the two laws differ, the RMS distance to each digitised
+// curve is printed (INFO) so that the laws can be compared there.
+void test4(Report& rep, const std::string& data_dir, const std::string& out_dir,
+           TangentialLaw law) {
+  const std::string tag = law == TangentialLaw::MicroSlip ? "test4-microslip" : "test4";
   const double r = 0.0025, speed = 3.9, mu = 0.092, e = 0.98;
   const std::vector<Solid> solids{{"al_oxide", 380e9, 0.23, 4000}, {"al_alloy", 70e9, 0.33, 2700}};
   const auto cor = read_blocks(data_dir + "/test4_tangential_COR_vs_angle.dat");
@@ -359,14 +365,14 @@ void test4(Report& rep, const std::string& data_dir, const std::string& out_dir)
   const double tol = 0.005;
   for (std::size_t si = 0; si < solids.size(); ++si) {
     const Solid& s = solids[si];
-    const PairParams p = hertz_pair(s, kRigid, s.poisson, e, mu, TangentialLaw::History);
+    const PairParams p = hertz_pair(s, kRigid, s.poisson, e, mu, law);
     std::map<double, Oblique> cache;
     auto at = [&](double angle) -> const Oblique& {
       auto it = cache.find(angle);
       if (it == cache.end()) it = cache.emplace(angle, oblique(p, s, r, speed, angle)).first;
       return it->second;
     };
-    const std::string base = "test4/" + s.name;
+    const std::string base = tag + "/" + s.name;
     // Against the digitised curves, at their own abscissae (so the reference is used as
     // digitised, not interpolated between points).
     struct Series {
@@ -385,6 +391,8 @@ void test4(Report& rep, const std::string& data_dir, const std::string& out_dir)
       // error is printed beside it. The pointwise physics check is the rigid-body one below.
       double full_scale = 0.0;
       for (const auto& pt : ref) full_scale = std::max(full_scale, std::fabs(pt.second));
+      double stick_sq = 0.0;
+      int stick_n = 0;
       for (const auto& [angle, y] : ref) {
         const double value = at(angle).*ser.field;
         const double yref = interpolate(ref, angle);
@@ -415,8 +423,13 @@ void test4(Report& rep, const std::string& data_dir, const std::string& out_dir)
                    rel_error(yref, theory));
         } else {
           rep.info(name, ser.quantity, value, yref, rel_error(value, yref));
+          stick_sq += (value - yref) * (value - yref);
+          ++stick_n;
         }
       }
+      if (stick_n > 0)
+        rep.info(base + "/theta<=35", std::string(ser.quantity) + "_rms_vs_curve",
+                 std::sqrt(stick_sq / stick_n), 0.0, std::sqrt(stick_sq / stick_n) / full_scale);
     }
     // Rigid-body sliding limits where tan θ > 3.5 μ (1 + e).
     for (double angle : {40.0, 50.0, 60.0, 70.0, 80.0, 85.0}) {
@@ -446,9 +459,11 @@ void test4(Report& rep, const std::string& data_dir, const std::string& out_dir)
       rows.push_back(
           {double(angle), o.e_t, o.omega, o.rebound, o.e_n, et_rigid, w_rigid, reb_rigid});
     }
-    write_csv(out_dir + "/test4_" + s.name + "_sim.csv",
+    const std::string prefix = law == TangentialLaw::MicroSlip ? "/test4_microslip_" : "/test4_";
+    write_csv(out_dir + prefix + s.name + "_sim.csv",
               "angle_deg,e_t,omega_rad_s,rebound_deg,e_n,e_t_rigid,omega_rigid,rebound_rigid",
               rows);
+    if (law != TangentialLaw::History) continue; // the reference curves once
     if (si < cor.size())
       write_curve(out_dir + "/test4_" + s.name + "_ref_e_t.csv", "angle_deg,e_t", cor[si]);
     if (si < omg.size())
@@ -480,7 +495,8 @@ int main(int argc, char** argv) {
   test1(rep, data_dir, out_dir);
   test2(rep, data_dir, out_dir);
   test3(rep);
-  test4(rep, data_dir, out_dir);
+  test4(rep, data_dir, out_dir, TangentialLaw::History);
+  test4(rep, data_dir, out_dir, TangentialLaw::MicroSlip);
   std::printf("%d of %d checks passed; curves in %s\n", rep.checks - rep.failures, rep.checks,
               out_dir.c_str());
   return rep.failures == 0 ? 0 : 1;

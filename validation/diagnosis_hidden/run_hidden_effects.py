@@ -18,10 +18,15 @@ import subprocess
 import sys
 
 PAIR = "contact.alumina.plate"
-# name: (hidden overrides, catalogue variant, expected answer, expected cause(s), strength)
+# name: (hidden overrides, catalogue variant, expected answer, expected cause(s), strength),
+# optionally followed by a second acceptable (answer, causes): an honest "confounded" naming
+# the truth among others, where the noise can hide the difference.
 CASES = {
+    # The plain spring and micro-slip predict the held-out points equally well; the training fit
+    # tells them apart by BIC (bic_decisive) in most seeds, else the answer is confounded.
     "tangential_compliance": ([f"{PAIR}.tangential=history", f"{PAIR}.kt_ratio=1"],
-                              "full", "named", {"tangential_compliance"}, 1.0),
+                              "full", "named", {"tangential_compliance"}, 1.0,
+                              ("confounded", {"microslip", "tangential_compliance"})),
     "rolling_resistance": ([f"{PAIR}.rolling=constant", f"{PAIR}.rolling_friction=0.01"],
                            "full", "named", {"rolling_resistance"}, 0.01),
     "cohesion": ([f"{PAIR}.cohesion=pulloff", f"{PAIR}.work_of_adhesion=300"],
@@ -36,6 +41,9 @@ CASES = {
     # the work of adhesion W cannot be told apart from them (a real ambiguity of adhesion data).
     "confusable_adhesion": ([f"{PAIR}.cohesion=pulloff", f"{PAIR}.work_of_adhesion=300"],
                             "jkr_dmt", "confounded", {"cohesion", "cohesion_dmt"}, None),
+    "microslip": ([f"{PAIR}.tangential=microslip", f"{PAIR}.kt_ratio=1"],
+                  "full", "named", {"microslip"}, 1.0,
+                  ("confounded", {"microslip", "tangential_compliance"})),
 }
 SEEDS = [1, 2, 3, 4, 5]
 
@@ -86,7 +94,11 @@ def main():
     failures = 0
     misses = recoveries = 0
     results = []
-    for name, (hidden, variant, want, causes, strength) in CASES.items():
+    # PSTAC_HIDDEN_CASES=a,b runs only those cases (for exploring; ctest runs all).
+    only = set(filter(None, os.environ.get("PSTAC_HIDDEN_CASES", "").split(",")))
+    for name, (hidden, variant, want, causes, strength, *alternative) in CASES.items():
+        if only and name not in only:
+            continue
         for seed in SEEDS:
             case = os.path.join(out, f"{name}-s{seed}")
             # A fresh folder: a runs.tsv left by an earlier build must not answer for this one.
@@ -122,13 +134,14 @@ def main():
             if doc.get("cause"):
                 named.add(doc["cause"])
             named.update(doc.get("confounded_with", []))
-            ok = answer == want and named == causes
+            ok = (answer == want and named == causes) or any(
+                answer == a and named == c for a, c in alternative)
             label = "PASS" if ok else "FAIL"
             failures += not ok
             print(f"{label}  {name}/seed={seed} answer: value={answer}:{','.join(sorted(named)) or '-'} "
                   f"reference={want}:{','.join(sorted(causes)) or '-'}")
             rec = {"case": name, "seed": seed, "answer": answer, "named": sorted(named)}
-            if strength is not None and answer == "named":
+            if strength is not None and answer == "named" and named == causes:
                 fit = next(c["fit"] for c in doc["candidates"] if c["name"] == doc["cause"])
                 lo, hi = fit["interval"]
                 inside = lo <= strength <= hi

@@ -8,6 +8,7 @@
 #include "dem/contact/linear_normal.hpp"
 #include "dem/contact/rolling_resistance.hpp"
 #include "dem/contact/tangential_history.hpp"
+#include "dem/contact/tangential_microslip.hpp"
 
 namespace pstac::dem {
 
@@ -83,12 +84,17 @@ PSTAC_HD ContactOutput contact_force(const PairParams& p, const ContactInput& c,
   ContactOutput out;
   Vec3 ft;
   switch (p.tangential) {
-  case TangentialLaw::History: {
+  case TangentialLaw::History:
+  case TangentialLaw::MicroSlip: {
     const double kt = p.normal == NormalLaw::Hertz
                           ? mindlin_stiffness(p, equivalent_radius(c.r_i, c.r_j), c.overlap)
                           : p.kt_ratio * nr.stiffness;
-    const TangentialResult tr = tangential_history(kt, p.gt_ratio * nr.damping, p.friction * fn_abs,
-                                                   c.n, v_t, c.dt, h.tangential);
+    const TangentialResult tr =
+        p.tangential == TangentialLaw::History
+            ? tangential_history(kt, p.gt_ratio * nr.damping, p.friction * fn_abs, c.n, v_t, c.dt,
+                                 h.tangential)
+            : tangential_microslip(kt, p.gt_ratio * nr.damping, p.friction * fn_abs, c.n, v_t, c.dt,
+                                   h.tangential, h.microslip);
     ft = tr.force;
     out.sliding = tr.sliding;
     break;

@@ -6,7 +6,7 @@
 namespace pstac::dem {
 
 enum class NormalLaw : int { Linear = 0, Hertz = 1 };
-enum class TangentialLaw : int { Slider = 0, History = 1 };
+enum class TangentialLaw : int { Slider = 0, History = 1, MicroSlip = 2 };
 enum class RollingLaw : int { None = 0, ConstantTorque = 1, ElasticPlastic = 2 };
 enum class CohesionLaw : int { None = 0, Sjkr = 1, PullOff = 2 };
 
@@ -74,12 +74,20 @@ struct ContactInput {
 };
 
 // Per-contact state that survives between steps (keyed by the pair of global ids). Must be
-// zero when a contact starts and be dropped when it ends; only the history tangential law
-// and the elastic-plastic rolling law read or write it (the thesis model leaves it alone).
+// zero when a contact starts and be dropped when it ends; only the tangential springs
+// (history, micro-slip) and the elastic-plastic rolling law read or write it (the thesis
+// model leaves it alone).
 struct ContactHistory {
-  Vec3 tangential; // accumulated tangential displacement ξ (m)
+  Vec3 tangential; // history law: accumulated tangential displacement ξ (m);
+                   // micro-slip law: the elastic tangential force on i (N)
   Vec3 rolling;    // accumulated rolling spring torque (N m)
+  Vec3 microslip;  // micro-slip branch: origin force (N), branch code, previous limit (N)
 };
+
+// Whether a pair's tangential law keeps a spring in the contact history.
+PSTAC_HD bool has_tangential_spring(TangentialLaw law) {
+  return law == TangentialLaw::History || law == TangentialLaw::MicroSlip;
+}
 
 // Result of a normal law at one overlap.
 struct NormalResult {

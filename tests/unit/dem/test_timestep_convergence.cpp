@@ -110,3 +110,11 @@ TEST_CASE("Coulomb slider converges in the time step") {
     check_converges(p, kR, kRho, kVn, kVs, 1e-3, 1e-4);
   }
 }
+
+TEST_CASE("micro-slip tangential law with its dashpot converges in the time step") {
+  for (NormalLaw normal : {NormalLaw::Linear, NormalLaw::Hertz}) {
+    PairParams p = aluminium(normal);
+    p.tangential = TangentialLaw::MicroSlip;
+    check_converges(p, kR, kRho, kVn, kVs, 1e-3, 1e-4);
+  }
+}
