@@ -141,189 +141,243 @@ struct Bins {
   }
 };
 
-RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(ctx.comm, &rank);
-  MPI_Comm_size(ctx.comm, &nranks);
-  const bool root = rank == 0;
-  const std::string R = "rheometer";
+// One rheometer run as a sequence of phases on the shared time loop: the vessel and blade
+// are built, then fill(), condition() (optional) and test() step the solver, and results()
+// turns the test's bins into the flow-energy history and summary.
+class RheometerRun {
+public:
+  RheometerRun(const config::Config& cfg, const RunContext& ctx)
+      : cfg_(cfg), ctx_(ctx),
+        setup_(build_dem(cfg, ctx.comm,
+                         {cfg.string(kR, "vessel_material"), cfg.string(kR, "blade_material")})),
+        solver_(*setup_.solver) {
+    int rank = 0;
+    MPI_Comm_rank(ctx.comm, &rank);
+    MPI_Comm_size(ctx.comm, &nranks_);
+    root_ = rank == 0;
+    build_bodies();
+    top_ = cfg.string("output", "dir");
+    dir_ = std::make_unique<io::RunDirectory>(top_, ctx.comm);
+    if (root_) io::write_text_atomic(dir_->config_ini(), cfg.effective_ini());
+  }
 
-  DemSetup setup =
-      build_dem(cfg, ctx.comm, {cfg.string(R, "vessel_material"), cfg.string(R, "blade_material")});
-  dem::Solver& solver = *setup.solver;
-  const auto& mats = solver.materials();
-  const int vessel_mat =
-      mats.index(cfg.string(R, "vessel_material"), "[rheometer] vessel_material");
-  const int blade_mat = mats.index(cfg.string(R, "blade_material"), "[rheometer] blade_material");
+  RheometerOutcome run() {
+    fill();
+    bore_ = 0.5 * vs_.diameter;
+    q_ = cfg_.real(kR, "surface_fraction");
+    surface_ = bed_surface(solver_, bore_, q_, blade_bottom(solver_.time));
+    summary_.set("bed.surface_after_fill_m", surface_);
+    if (!(surface_ - cfg_.real(kR, "end_height") > 0.0))
+      throw InputError(cfg_.source_file() + ": the bed surface (" + std::to_string(surface_ * 1e3) +
+                       " mm) is below [rheometer] end_height");
+    if (cfg_.boolean(kR, "conditioning")) condition();
+    test();
+    RheometerOutcome out = results();
+    write_summary(out);
+    return out;
+  }
 
-  mesh::Ft4VesselSpec vs =
-      cfg.string(R, "vessel") == "50mm" ? mesh::ft4_vessel_50mm() : mesh::ft4_vessel_25mm();
-  if (cfg.real(R, "vessel_height") > 0.0) vs.height = cfg.real(R, "vessel_height");
-  mesh::Ft4ImpellerSpec bs =
-      cfg.string(R, "blade") == "48mm" ? mesh::ft4_impeller_48mm() : mesh::ft4_impeller_23_5mm();
-  const double blade_radius = 0.5 * bs.diameter;
-  if (!(blade_radius < 0.5 * vs.diameter))
-    throw InputError(cfg.source_file() + ": [rheometer] the blade does not fit the vessel");
-  const double park = cfg.real(R, "park_height") > 0.0 ? cfg.real(R, "park_height") : vs.height;
-  bs.center = {0.0, 0.0, park + 0.5 * bs.blade_height};
-  const double skin = solver.settings().skin;
-  solver.add_contributor(std::make_unique<mesh::MeshBody>(
-      "vessel", mesh::make_ft4_vessel(vs), vessel_mat,
-      std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()), mats, skin, ctx.comm));
-  auto program = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, 1.0}, bs.center);
-  mesh::ProgramMotion* blade_motion = program.get();
-  auto blade_body = std::make_unique<mesh::MeshBody>(
-      "blade", mesh::make_ft4_impeller(bs), blade_mat, std::move(program), mats, skin, ctx.comm);
-  mesh::MeshBody* blade = blade_body.get();
-  solver.add_contributor(std::move(blade_body));
-  auto blade_bottom = [&](double t) { return park + blade_motion->travel_at(t); };
+private:
+  static constexpr const char* kR = "rheometer";
 
-  const std::filesystem::path top = cfg.string("output", "dir");
-  io::RunDirectory dir(top, ctx.comm);
-  if (root) io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
-  io::Summary summary;
-  auto phase = [&](const std::string& name, double duration,
-                   const std::function<void()>& hook = {}) {
-    setup.duration = duration;
-    io::RunDirectory sub(top / name, ctx.comm);
+  // The FT4 vessel (fixed) and the blade on its motion programme, parked above the vessel.
+  void build_bodies() {
+    const auto& mats = solver_.materials();
+    const int vessel_mat =
+        mats.index(cfg_.string(kR, "vessel_material"), "[rheometer] vessel_material");
+    const int blade_mat =
+        mats.index(cfg_.string(kR, "blade_material"), "[rheometer] blade_material");
+    vs_ = cfg_.string(kR, "vessel") == "50mm" ? mesh::ft4_vessel_50mm() : mesh::ft4_vessel_25mm();
+    if (cfg_.real(kR, "vessel_height") > 0.0) vs_.height = cfg_.real(kR, "vessel_height");
+    mesh::Ft4ImpellerSpec bs = cfg_.string(kR, "blade") == "48mm" ? mesh::ft4_impeller_48mm()
+                                                                  : mesh::ft4_impeller_23_5mm();
+    blade_radius_ = 0.5 * bs.diameter;
+    if (!(blade_radius_ < 0.5 * vs_.diameter))
+      throw InputError(cfg_.source_file() + ": [rheometer] the blade does not fit the vessel");
+    park_ = cfg_.real(kR, "park_height") > 0.0 ? cfg_.real(kR, "park_height") : vs_.height;
+    bs.center = {0.0, 0.0, park_ + 0.5 * bs.blade_height};
+    const double skin = solver_.settings().skin;
+    solver_.add_contributor(std::make_unique<mesh::MeshBody>(
+        "vessel", mesh::make_ft4_vessel(vs_), vessel_mat,
+        std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()), mats, skin, ctx_.comm));
+    auto program = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, 1.0}, bs.center);
+    blade_motion_ = program.get();
+    auto blade_body = std::make_unique<mesh::MeshBody>(
+        "blade", mesh::make_ft4_impeller(bs), blade_mat, std::move(program), mats, skin, ctx_.comm);
+    blade_ = blade_body.get();
+    solver_.add_contributor(std::move(blade_body));
+    test_ = mesh::helical_rates(cfg_.real(kR, "tip_speed"), blade_radius_,
+                                cfg_.real(kR, "helix_angle"));
+  }
+
+  double blade_bottom(double t) const { return park_ + blade_motion_->travel_at(t); }
+
+  // Runs the time loop for `duration` into its own directory top/NAME.
+  void phase(const std::string& name, double duration, const std::function<void()>& hook = {}) {
+    setup_.duration = duration;
+    io::RunDirectory sub(top_ / name, ctx_.comm);
     io::Summary s;
-    const DemRunResult r = run_dem(cfg, ctx, setup, sub, s, hook);
-    if (root) s.write(sub.summary_json());
-    summary.set("phases." + name + ".wall_time_s", r.wall_seconds);
-    summary.set("phases." + name + ".end_time_s", solver.time);
-    return r.wall_seconds;
-  };
+    const DemRunResult r = run_dem(cfg_, ctx_, setup_, sub, s, hook);
+    if (root_) s.write(sub.summary_json());
+    summary_.set("phases." + name + ".wall_time_s", r.wall_seconds);
+    summary_.set("phases." + name + ".end_time_s", solver_.time);
+    wall_ += r.wall_seconds;
+  }
 
-  double wall = 0.0;
-  const double settle = cfg.real(R, "settle_time");
-  wall += phase("fill", settle);
-  for (const auto& ins : solver.inserters())
-    if (!ins.finished())
-      throw InputError(cfg.source_file() + ": [insert." + ins.spec().name +
-                       "] is still inserting at the end of [rheometer] settle_time");
+  // The powder fills the vessel and settles; every inserter must be done by then.
+  void fill() {
+    phase("fill", cfg_.real(kR, "settle_time"));
+    for (const auto& ins : solver_.inserters())
+      if (!ins.finished())
+        throw InputError(cfg_.source_file() + ": [insert." + ins.spec().name +
+                         "] is still inserting at the end of [rheometer] settle_time");
+  }
 
-  const double tip = cfg.real(R, "tip_speed"), alpha = cfg.real(R, "helix_angle");
-  const mesh::HelicalRates test = mesh::helical_rates(tip, blade_radius, alpha);
-  const double approach = cfg.real(R, "approach_speed"), clearance = cfg.real(R, "clearance");
-  const double end_h = cfg.real(R, "end_height");
   // Drops the blade straight from where it is to `clearance` above the surface; returns when.
-  auto add_approach = [&](double surface) {
-    const double t = solver.time, from = blade_bottom(t), to = surface + clearance;
+  double add_approach(double surface) {
+    const double approach = cfg_.real(kR, "approach_speed");
+    const double t = solver_.time, from = blade_bottom(t),
+                 to = surface + cfg_.real(kR, "clearance");
     if (to > from)
-      throw InputError(cfg.source_file() + ": the bed surface is above the parked "
-                                           "blade; raise [rheometer] park_height");
+      throw InputError(cfg_.source_file() + ": the bed surface is above the parked "
+                                            "blade; raise [rheometer] park_height");
     const double dur = (from - to) / approach;
-    blade_motion->append({t, t + dur, -approach, 0.0});
+    blade_motion_->append({t, t + dur, -approach, 0.0});
     return t + dur;
-  };
-  const double bore = 0.5 * vs.diameter;
-  const double q = cfg.real(R, "surface_fraction");
-  double surface = bed_surface(solver, bore, q, blade_bottom(solver.time));
-  summary.set("bed.surface_after_fill_m", surface);
-  if (!(surface - end_h > 0.0))
-    throw InputError(cfg.source_file() + ": the bed surface (" + std::to_string(surface * 1e3) +
-                     " mm) is below [rheometer] end_height");
-
-  if (cfg.boolean(R, "conditioning")) {
-    // The same helix, turning the other way: the blade's edges slice instead of pushing.
-    const double t1 = add_approach(surface);
-    const double travel = surface + clearance - end_h;
-    const double down = travel / std::fabs(test.axial_speed);
-    blade_motion->append({t1, t1 + down, test.axial_speed, -test.omega});
-    blade_motion->append({t1 + down, t1 + 2 * down, -test.axial_speed, test.omega});
-    // Then straight up to the park height, out of the powder, and at rest until the phase ends.
-    const double t2 = t1 + 2 * down, rise = (park - blade_bottom(t2)) / approach;
-    blade_motion->append({t2, t2 + rise, approach, 0.0});
-    const double rest = cfg.real(R, "conditioning_rest");
-    wall += phase("conditioning", blade_motion->end_time() - solver.time + rest);
-    surface = bed_surface(solver, bore, q, blade_bottom(solver.time));
-    summary.set("bed.surface_after_conditioning_m", surface);
   }
-  const double t_start = add_approach(surface);
-  const double travel = surface + clearance - end_h;
-  const double t_end = t_start + travel / std::fabs(test.axial_speed);
-  blade_motion->append({t_start, t_end, test.axial_speed, test.omega});
 
-  Bins bins;
-  bins.t0 = t_start;
-  bins.width = cfg.real(R, "sample_interval");
-  const double sign_w = test.omega >= 0.0 ? 1.0 : -1.0;
-  const double dt = solver.settings().dt;
-  auto probe = [&] {
-    // The force of the last step acted from time - dt to time; the blade's rates are those
-    // of that interval (velocity() is already the next interval's at a segment change).
-    const double tm = solver.time - 0.5 * dt;
-    if (tm < t_start || tm > t_end) return;
-    const double f_res = blade->local_force().z;            // powder pushes the blade up
-    const double t_res = -sign_w * blade->local_torque().z; // and brakes its turning
-    const double work = (f_res * std::fabs(test.axial_speed) + t_res * std::fabs(test.omega)) * dt;
-    bins.add(tm, f_res, t_res, work, dt);
-  };
-  wall += phase("test", t_end - solver.time + 0.5 * dt, probe);
-  bins.reduce(ctx.comm);
-
-  RheometerOutcome out;
-  out.dir = top.string();
-  std::unique_ptr<io::TimeSeriesWriter> csv;
-  if (root)
-    csv = std::make_unique<io::TimeSeriesWriter>(dir.root() / "rheometer.csv",
-                                                 std::vector<io::Column>{{"time", "s"},
-                                                                         {"height", "m"},
-                                                                         {"force", "N"},
-                                                                         {"torque", "N m"},
-                                                                         {"energy_gradient", "J/m"},
-                                                                         {"energy", "J"}});
-  double e = 0.0;
-  for (std::size_t i = 0; i < bins.fz.size(); ++i) {
-    if (!(bins.dt[i] > 0.0)) continue;
-    const double t_mid = bins.t0 + (i + 0.5) * bins.width;
-    const double f = bins.fz[i] / bins.dt[i], tq = bins.tz[i] / bins.dt[i];
-    e += bins.work[i];
-    out.height.push_back(blade_bottom(std::min(t_mid, t_end)));
-    out.force.push_back(f);
-    out.torque.push_back(tq);
-    out.gradient.push_back(energy_gradient(f, tq, blade_radius, alpha));
-    out.energy.push_back(e);
-    if (csv) csv->append({t_mid, out.height.back(), f, tq, out.gradient.back(), e});
+  // The same helix, turning the other way: the blade's edges slice instead of pushing. Then
+  // straight up to the park height, out of the powder, and at rest until the phase ends.
+  void condition() {
+    const double t1 = add_approach(surface_);
+    const double travel = surface_ + cfg_.real(kR, "clearance") - cfg_.real(kR, "end_height");
+    const double down = travel / std::fabs(test_.axial_speed);
+    blade_motion_->append({t1, t1 + down, test_.axial_speed, -test_.omega});
+    blade_motion_->append({t1 + down, t1 + 2 * down, -test_.axial_speed, test_.omega});
+    const double t2 = t1 + 2 * down;
+    const double rise = (park_ - blade_bottom(t2)) / cfg_.real(kR, "approach_speed");
+    blade_motion_->append({t2, t2 + rise, cfg_.real(kR, "approach_speed"), 0.0});
+    phase("conditioning",
+          blade_motion_->end_time() - solver_.time + cfg_.real(kR, "conditioning_rest"));
+    surface_ = bed_surface(solver_, bore_, q_, blade_bottom(solver_.time));
+    summary_.set("bed.surface_after_conditioning_m", surface_);
   }
-  if (csv) csv->close();
-  out.total_energy = e;
-  out.wall_seconds = wall;
 
-  summary.set("scenario", "rheometer");
-  summary.set("ranks", nranks);
-  // Owned particles summed over ranks: the local store may also hold copies of other ranks'.
-  long owned = static_cast<long>(solver.owned_indices().size()), total = 0;
-  MPI_Allreduce(&owned, &total, 1, MPI_LONG, MPI_SUM, ctx.comm);
-  summary.set("particles", total);
-  summary.set("time_step_s", dt);
-  summary.set("bed.surface_m", surface);
-  summary.set("blade.radius_m", blade_radius);
-  summary.set("blade.tip_speed_m_per_s", tip);
-  summary.set("blade.helix_angle_rad", alpha);
-  summary.set("blade.omega_rad_per_s", test.omega);
-  summary.set("blade.axial_speed_m_per_s", test.axial_speed);
-  summary.set("test.start_height_m", blade_bottom(t_start));
-  summary.set("test.end_height_m", blade_bottom(t_end));
-  summary.set("test.samples", out.height.size());
-  summary.set("flow_energy_J", out.total_energy);
-  const LineFit fit = fit_line(out.height, out.gradient);
-  summary.set("energy_gradient_fit.slope_J_per_m2", fit.slope);
-  summary.set("energy_gradient_fit.intercept_J_per_m", fit.intercept);
-  summary.set("wall_time_s", wall);
-  if (cfg.has(R, "measured")) summary.set("measured_file", cfg.string(R, "measured"));
-  if (root) {
-    summary.write(dir.summary_json());
-    if (!ctx.nested) {
-      std::printf("pstac: flow energy %.4g mJ over %.2f mm of blade travel (tip speed %.0f mm/s, "
-                  "%.2f rad/s, %.2f mm/s down)\n",
-                  e * 1e3, (blade_bottom(t_start) - blade_bottom(t_end)) * 1e3, tip * 1e3,
-                  test.omega, -test.axial_speed * 1e3);
-      std::printf("pstac: results in %s; plot: /usr/bin/python3 scripts/plot_rheometer.py %s\n",
-                  dir.root().c_str(), dir.root().c_str());
+  // The downward test along the helix to the end height; every step adds this rank's blade
+  // force, torque and work to the time bins, summed over ranks at the end.
+  void test() {
+    t_start_ = add_approach(surface_);
+    const double travel = surface_ + cfg_.real(kR, "clearance") - cfg_.real(kR, "end_height");
+    t_end_ = t_start_ + travel / std::fabs(test_.axial_speed);
+    blade_motion_->append({t_start_, t_end_, test_.axial_speed, test_.omega});
+    bins_.t0 = t_start_;
+    bins_.width = cfg_.real(kR, "sample_interval");
+    const double sign_w = test_.omega >= 0.0 ? 1.0 : -1.0;
+    const double dt = solver_.settings().dt;
+    auto probe = [&] {
+      // The force of the last step acted from time - dt to time; the blade's rates are those
+      // of that interval (velocity() is already the next interval's at a segment change).
+      const double tm = solver_.time - 0.5 * dt;
+      if (tm < t_start_ || tm > t_end_) return;
+      const double f_res = blade_->local_force().z;            // powder pushes the blade up
+      const double t_res = -sign_w * blade_->local_torque().z; // and brakes its turning
+      const double work =
+          (f_res * std::fabs(test_.axial_speed) + t_res * std::fabs(test_.omega)) * dt;
+      bins_.add(tm, f_res, t_res, work, dt);
+    };
+    phase("test", t_end_ - solver_.time + 0.5 * dt, probe);
+    bins_.reduce(ctx_.comm);
+  }
+
+  // The bins as force, torque, dE/dh (eq. 6.5) and cumulative energy against blade height;
+  // rank 0 writes them to rheometer.csv.
+  RheometerOutcome results() {
+    RheometerOutcome out;
+    out.dir = top_.string();
+    std::unique_ptr<io::TimeSeriesWriter> csv;
+    if (root_)
+      csv = std::make_unique<io::TimeSeriesWriter>(
+          dir_->root() / "rheometer.csv", std::vector<io::Column>{{"time", "s"},
+                                                                  {"height", "m"},
+                                                                  {"force", "N"},
+                                                                  {"torque", "N m"},
+                                                                  {"energy_gradient", "J/m"},
+                                                                  {"energy", "J"}});
+    const double alpha = cfg_.real(kR, "helix_angle");
+    double e = 0.0;
+    for (std::size_t i = 0; i < bins_.fz.size(); ++i) {
+      if (!(bins_.dt[i] > 0.0)) continue;
+      const double t_mid = bins_.t0 + (i + 0.5) * bins_.width;
+      const double f = bins_.fz[i] / bins_.dt[i], tq = bins_.tz[i] / bins_.dt[i];
+      e += bins_.work[i];
+      out.height.push_back(blade_bottom(std::min(t_mid, t_end_)));
+      out.force.push_back(f);
+      out.torque.push_back(tq);
+      out.gradient.push_back(energy_gradient(f, tq, blade_radius_, alpha));
+      out.energy.push_back(e);
+      if (csv) csv->append({t_mid, out.height.back(), f, tq, out.gradient.back(), e});
     }
+    if (csv) csv->close();
+    out.total_energy = e;
+    out.wall_seconds = wall_;
+    return out;
   }
-  return out;
+
+  void write_summary(const RheometerOutcome& out) {
+    const double tip = cfg_.real(kR, "tip_speed");
+    summary_.set("scenario", "rheometer");
+    summary_.set("ranks", nranks_);
+    // Owned particles summed over ranks: the local store may also hold copies of other ranks'.
+    long owned = static_cast<long>(solver_.owned_indices().size()), total = 0;
+    MPI_Allreduce(&owned, &total, 1, MPI_LONG, MPI_SUM, ctx_.comm);
+    summary_.set("particles", total);
+    summary_.set("time_step_s", solver_.settings().dt);
+    summary_.set("bed.surface_m", surface_);
+    summary_.set("blade.radius_m", blade_radius_);
+    summary_.set("blade.tip_speed_m_per_s", tip);
+    summary_.set("blade.helix_angle_rad", cfg_.real(kR, "helix_angle"));
+    summary_.set("blade.omega_rad_per_s", test_.omega);
+    summary_.set("blade.axial_speed_m_per_s", test_.axial_speed);
+    summary_.set("test.start_height_m", blade_bottom(t_start_));
+    summary_.set("test.end_height_m", blade_bottom(t_end_));
+    summary_.set("test.samples", out.height.size());
+    summary_.set("flow_energy_J", out.total_energy);
+    const LineFit fit = fit_line(out.height, out.gradient);
+    summary_.set("energy_gradient_fit.slope_J_per_m2", fit.slope);
+    summary_.set("energy_gradient_fit.intercept_J_per_m", fit.intercept);
+    summary_.set("wall_time_s", wall_);
+    if (cfg_.has(kR, "measured")) summary_.set("measured_file", cfg_.string(kR, "measured"));
+    if (!root_) return;
+    summary_.write(dir_->summary_json());
+    if (ctx_.nested) return;
+    std::printf("pstac: flow energy %.4g mJ over %.2f mm of blade travel (tip speed %.0f mm/s, "
+                "%.2f rad/s, %.2f mm/s down)\n",
+                out.total_energy * 1e3, (blade_bottom(t_start_) - blade_bottom(t_end_)) * 1e3,
+                tip * 1e3, test_.omega, -test_.axial_speed * 1e3);
+    std::printf("pstac: results in %s; plot: /usr/bin/python3 scripts/plot_rheometer.py %s\n",
+                dir_->root().c_str(), dir_->root().c_str());
+  }
+
+  const config::Config& cfg_;
+  const RunContext& ctx_;
+  DemSetup setup_;
+  dem::Solver& solver_;
+  bool root_ = false;
+  int nranks_ = 1;
+  mesh::Ft4VesselSpec vs_;
+  double blade_radius_ = 0.0, park_ = 0.0;
+  mesh::ProgramMotion* blade_motion_ = nullptr;
+  mesh::MeshBody* blade_ = nullptr;
+  mesh::HelicalRates test_{};
+  std::filesystem::path top_;
+  std::unique_ptr<io::RunDirectory> dir_;
+  io::Summary summary_;
+  double wall_ = 0.0, bore_ = 0.0, q_ = 0.0, surface_ = 0.0, t_start_ = 0.0, t_end_ = 0.0;
+  Bins bins_;
+};
+
+RheometerOutcome run(const config::Config& cfg, const RunContext& ctx) {
+  return RheometerRun(cfg, ctx).run();
 }
 
 } // namespace

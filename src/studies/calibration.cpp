@@ -207,17 +207,32 @@ nlohmann::json stage_json(const SearchResult& r, double target, double tol) {
   return j;
 }
 
-int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+// Targets of the friction stages (degrees) and the search's resolution in mu.
+struct Targets {
+  double ve1 = 0.0, ve2 = 0.0, tol = 0.0, res = 0.0;
+};
+
+// A stage given a fixed value is not run; it counts as converged at that value.
+SearchResult fixed_stage(double value) {
+  SearchResult r;
+  r.converged = true;
+  r.x = value;
+  r.message = "fixed in the study config, not calibrated";
+  return r;
+}
+
+// Study directory, the effective config and the trial log (every run is a row).
+void open_study(Study& st) {
+  const config::Config& cfg = st.cfg;
   int rank = 0;
-  MPI_Comm_rank(ctx.comm, &rank);
-  Study st(cfg, ctx);
+  MPI_Comm_rank(st.ctx.comm, &rank);
   st.root = rank == 0;
   st.dir = cfg.string("output", "dir");
   st.pm = cfg.string("calibrate", "particle_material");
   st.wm = cfg.string("calibrate", "wall_material");
   st.bm = cfg.string("calibrate", "blade_material");
   if (st.root) std::filesystem::create_directories(st.dir / "trials");
-  MPI_Barrier(ctx.comm);
+  MPI_Barrier(st.ctx.comm);
   if (st.root) io::write_text_atomic(st.dir / "config.ini", cfg.effective_ini());
   st.log = std::make_unique<TrialLog>(
       st.dir / "trials.csv",
@@ -225,210 +240,251 @@ int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                                "response", "response_spread", "response_unit", "particles",
                                "wall_time [s]", "run_dir"},
       st.root);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double deg = M_PI / 180.0;
-  const double tol = cfg.real("calibrate", "tolerance") / deg;
-  const double res = cfg.real("calibrate", "mu_resolution");
-  const std::string ve1 = cfg.string("calibrate", "ve1"), ve2 = cfg.string("calibrate", "ve2");
-  // VE1 never touches the plate material, so mu_pv there is the base config's: read it.
-  const config::Config base2 = st.load(ve2, {}, "pile");
-  const double mu_pv0 = base2.real("contact." + st.pm + "." + st.wm, "friction");
+}
 
-  const double t1 = cfg.real("calibrate", "target_ve1") / deg;
-  // A stage given a fixed value is not run; it counts as converged at that value.
-  auto fixed = [](double value) {
-    SearchResult r;
-    r.converged = true;
-    r.x = value;
-    r.message = "fixed in the study config, not calibrated";
-    return r;
-  };
-  SearchResult s1 = cfg.real("calibrate", "mu_pp") > 0.0
-                        ? fixed(cfg.real("calibrate", "mu_pp"))
-                        : st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"),
-                                   cfg.real("calibrate", "mu_pp_hi"), t1, tol, res, [&](double mu) {
-                                     return st.repose_trial("ve1", ve1, mu, mu_pv0, mu);
-                                   });
-  nlohmann::json summary;
-  summary["study"] = "calibrate";
-  const double mu_pp1 = s1.x;
-
-  const double t2 = cfg.real("calibrate", "target_ve2") / deg;
-  SearchResult s2;
-  if (cfg.real("calibrate", "mu_pv") > 0.0)
-    s2 = fixed(cfg.real("calibrate", "mu_pv"));
-  else if (s1.converged)
-    s2 = st.stage("ve2", cfg.real("calibrate", "mu_pv_lo"), cfg.real("calibrate", "mu_pv_hi"), t2,
-                  tol, res, [&](double mu) { return st.repose_trial("ve2", ve2, mu_pp1, mu, mu); });
-  // Coupled step. The VE2 angle at the top of the mu_pv bracket (a plate the beads can hardly
-  // slide on) is a ceiling set by mu_pp; with equal targets it lies about half a degree below
-  // the VE1 angle, so a mu_pp accepted near the low edge of VE1's tolerance can leave VE2
-  // unreachable. VE1 fixes mu_pp only to within its tolerance band, so when the ceiling misses,
-  // mu_pp is moved inside that band (coupled_band_search: from the accepted value up to the
-  // lowest mu_pp whose VE1 angle was above the band) until VE1 and the VE2 ceiling both meet
-  // their targets. The tolerances are not changed.
+// Coupled step. The VE2 angle at the top of the mu_pv bracket (a plate the beads can hardly
+// slide on) is a ceiling set by mu_pp; with equal targets it lies about half a degree below
+// the VE1 angle, so a mu_pp accepted near the low edge of VE1's tolerance can leave VE2
+// unreachable. VE1 fixes mu_pp only to within its tolerance band, so when the ceiling misses,
+// mu_pp is moved inside that band (coupled_band_search: from the accepted value up to the
+// lowest mu_pp whose VE1 angle was above the band) until VE1 and the VE2 ceiling both meet
+// their targets. The tolerances are not changed. Updates s1 and s2; returns the step's record
+// (null when it did not run).
+nlohmann::json coupled_step(Study& st, const Targets& g, const std::string& ve1,
+                            const std::string& ve2, double mu_pv0, SearchResult& s1,
+                            SearchResult& s2) {
+  const config::Config& cfg = st.cfg;
   const double pv_hi = cfg.real("calibrate", "mu_pv_hi");
   nlohmann::json coupled_json;
-  if (cfg.integer("calibrate", "coupled_steps") > 0 && s1.converged && !s1.history.empty() &&
-      !s2.converged && s2.history.size() == 2 && s2.history[1].mean < t2 - tol &&
-      s2.history[0].mean < s2.history[1].mean) {
-    Evaluation a1 = s1.best, a2 = s2.history[1]; // VE1 and VE2 ceiling at the low band end
-    double mu_a = s1.x, mu_b = cfg.real("calibrate", "mu_pp_hi");
-    double b1 = NAN;
-    for (const Evaluation& e : s1.history)
-      if (e.x > mu_a && e.mean > t1 + tol && e.x <= mu_b) {
-        mu_b = e.x;
-        b1 = e.mean;
-      }
-    if (std::isnan(b1)) b1 = s1.history.size() > 1 ? s1.history[1].mean : t1 + tol;
-    if (st.root && !ctx.quiet)
-      std::printf("pstac: VE2 ceiling %.2f deg at mu_pv = %.4g misses its target: moving mu_pp "
-                  "within VE1's band [%.4g, %.4g]\n",
-                  a2.mean, pv_hi, mu_a, mu_b);
-    const CoupledResult c = coupled_band_search(
-        t1, t2, tol, res, static_cast<int>(cfg.integer("calibrate", "coupled_steps")), mu_a, a1, a2,
-        mu_b, b1, [&](double mu) {
-          const Evaluation v1 = st.repose_trial("ve1", ve1, mu, mu_pv0, mu);
-          const Evaluation v2 = st.repose_trial("ve2", ve2, mu, pv_hi, pv_hi);
-          if (st.root && !ctx.quiet)
-            std::printf("pstac: coupled step: mu_pp = %.4g -> VE1 %.2f deg, VE2 at mu_pv = %.4g "
-                        "%.2f deg\n",
-                        mu, v1.mean, pv_hi, v2.mean);
-          return std::make_pair(v1, v2);
-        });
-    coupled_json["steps"] = nlohmann::json::array();
-    for (const CoupledStep& k : c.steps) {
-      coupled_json["steps"].push_back(
-          {{"mu_pp", k.x}, {"ve1", k.r1.mean}, {"ve2", k.r2.mean}, {"aim_ve1", k.aim}});
-      Evaluation e2 = k.r2;
-      e2.x = pv_hi;
-      s1.history.push_back(k.r1);
-      s2.history.push_back(e2);
+  if (!(cfg.integer("calibrate", "coupled_steps") > 0 && s1.converged && !s1.history.empty() &&
+        !s2.converged && s2.history.size() == 2 && s2.history[1].mean < g.ve2 - g.tol &&
+        s2.history[0].mean < s2.history[1].mean))
+    return coupled_json;
+  Evaluation a1 = s1.best, a2 = s2.history[1]; // VE1 and VE2 ceiling at the low band end
+  double mu_a = s1.x, mu_b = cfg.real("calibrate", "mu_pp_hi");
+  double b1 = NAN;
+  for (const Evaluation& e : s1.history)
+    if (e.x > mu_a && e.mean > g.ve1 + g.tol && e.x <= mu_b) {
+      mu_b = e.x;
+      b1 = e.mean;
     }
-    coupled_json["converged"] = c.converged;
-    coupled_json["message"] = c.message;
-    if (c.converged) {
-      const CoupledStep& k = c.steps.back();
-      s1.x = k.x;
-      s1.best = k.r1;
-      s1.message += fmt::format("; moved to {:.4g} within the tolerance (coupled step) so that "
-                                "VE2 reaches its target",
-                                k.x);
-      s2.converged = true;
-      s2.x = pv_hi;
-      s2.best = k.r2;
-      s2.best.x = pv_hi;
-      s2.message += fmt::format("; coupled step: with mu_pp = {:.4g} VE2 reaches its target at "
-                                "mu_pv = {:.4g}",
-                                k.x, pv_hi);
-    } else {
-      s2.message += "; coupled step: " + c.message;
-    }
+  if (std::isnan(b1)) b1 = s1.history.size() > 1 ? s1.history[1].mean : g.ve1 + g.tol;
+  if (st.root && !st.ctx.quiet)
+    std::printf("pstac: VE2 ceiling %.2f deg at mu_pv = %.4g misses its target: moving mu_pp "
+                "within VE1's band [%.4g, %.4g]\n",
+                a2.mean, pv_hi, mu_a, mu_b);
+  const CoupledResult c = coupled_band_search(
+      g.ve1, g.ve2, g.tol, g.res, static_cast<int>(cfg.integer("calibrate", "coupled_steps")), mu_a,
+      a1, a2, mu_b, b1, [&](double mu) {
+        const Evaluation v1 = st.repose_trial("ve1", ve1, mu, mu_pv0, mu);
+        const Evaluation v2 = st.repose_trial("ve2", ve2, mu, pv_hi, pv_hi);
+        if (st.root && !st.ctx.quiet)
+          std::printf("pstac: coupled step: mu_pp = %.4g -> VE1 %.2f deg, VE2 at mu_pv = %.4g "
+                      "%.2f deg\n",
+                      mu, v1.mean, pv_hi, v2.mean);
+        return std::make_pair(v1, v2);
+      });
+  coupled_json["steps"] = nlohmann::json::array();
+  for (const CoupledStep& k : c.steps) {
+    coupled_json["steps"].push_back(
+        {{"mu_pp", k.x}, {"ve1", k.r1.mean}, {"ve2", k.r2.mean}, {"aim_ve1", k.aim}});
+    Evaluation e2 = k.r2;
+    e2.x = pv_hi;
+    s1.history.push_back(k.r1);
+    s2.history.push_back(e2);
   }
-  summary["stages"]["mu_pp"] = stage_json(s1, t1, tol);
-  summary["stages"]["mu_pv"] = stage_json(s2, t2, tol);
-  if (!coupled_json.is_null()) summary["stages"]["coupled"] = coupled_json;
-  const double mu_pp = s1.x;
-  const double mu_pv = s1.converged ? s2.x : mu_pv0;
-
-  // Stage 3: V_max of every pair of the particle material from the flow energy.
-  const std::string rheo =
-      cfg.has("calibrate", "rheometer") ? cfg.string("calibrate", "rheometer") : "";
-  SearchResult s3;
-  double vmax = base2.real("contact." + st.pm + "." + st.pm, "v_max");
-  std::unique_ptr<config::Config> rheo_cfg;
-  if (!rheo.empty() && s1.converged && s2.converged) {
-    if (!cfg.has("calibrate", "measured_energy"))
-      throw InputError(cfg.source_file() + ": [calibrate] rheometer needs measured_energy");
-    const io::MeasuredData meas =
-        io::read_measured_data(cfg.string("calibrate", "measured_energy"));
-    const double etol = cfg.real("calibrate", "energy_tolerance");
-    double target = 0.0;
-    s3 = st.stage("vmax", cfg.real("calibrate", "vmax_lo"), cfg.real("calibrate", "vmax_hi"), 0.0,
-                  etol, 0.0, [&](double v) {
-                    ++st.trial;
-                    const std::string run_dir =
-                        (st.dir / "trials" / fmt::format("vmax-{:02d}-r0", st.trial)).string();
-                    std::vector<std::string> ov = {
-                        fmt::format("contact.{}.{}.friction={}", st.pm, st.pm, num(mu_pp)),
-                        fmt::format("contact.{}.{}.friction={}", st.pm, st.wm, num(mu_pv)),
-                        "output.dir=" + run_dir};
-                    for (const std::string& other : {st.pm, st.wm, st.bm})
-                      ov.push_back(fmt::format("contact.{}.{}.v_max={}", st.pm, other, num(v)));
-                    const config::Config c = st.load(rheo, ov, "rheometer");
-                    scenarios::RunContext sub = ctx;
-                    sub.quiet = sub.nested = true;
-                    const scenarios::RheometerOutcome o = scenarios::rheometer_experiment(c, sub);
-                    const EnergyMatch m = match_energy(o, meas);
-                    target = m.measured;
-                    // The search runs on the relative misfit: 0 is the target.
-                    const double misfit = m.simulated / m.measured - 1.0;
-                    st.log->row({"vmax", std::to_string(st.trial), "0", num(mu_pp), num(mu_pv),
-                                 num(v), num(m.simulated), num(m.measured), "J",
-                                 std::to_string(o.height.size()),
-                                 fmt::format("{:.1f}", o.wall_seconds), run_dir});
-                    if (st.root && !ctx.quiet)
-                      std::printf("pstac: vmax trial %d: V_max = %.4g m/s -> flow energy %.4g mJ "
-                                  "(measured %.4g mJ at the same depth, misfit %+.1f %%)\n",
-                                  st.trial, v, m.simulated * 1e3, m.measured * 1e3, 100 * misfit);
-                    std::fflush(stdout);
-                    return summarize(v, {misfit});
-                  });
-    summary["stages"]["v_max"] = stage_json(s3, 0.0, etol);
-    summary["stages"]["v_max"]["measured_energy_J"] = target;
-    if (s3.converged) vmax = s3.x;
-    rheo_cfg = std::make_unique<config::Config>(st.load(rheo, {}, "rheometer"));
+  coupled_json["converged"] = c.converged;
+  coupled_json["message"] = c.message;
+  if (c.converged) {
+    const CoupledStep& k = c.steps.back();
+    s1.x = k.x;
+    s1.best = k.r1;
+    s1.message += fmt::format("; moved to {:.4g} within the tolerance (coupled step) so that "
+                              "VE2 reaches its target",
+                              k.x);
+    s2.converged = true;
+    s2.x = pv_hi;
+    s2.best = k.r2;
+    s2.best.x = pv_hi;
+    s2.message += fmt::format("; coupled step: with mu_pp = {:.4g} VE2 reaches its target at "
+                              "mu_pv = {:.4g}",
+                              k.x, pv_hi);
+  } else {
+    s2.message += "; coupled step: " + c.message;
   }
+  return coupled_json;
+}
 
-  const bool ok = s1.converged && s2.converged && (rheo.empty() || s3.converged);
-  summary["converged"] = ok;
-  summary["wall_time_s"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // The avatar: materials and pairs of the base configs with the calibrated values.
+// Stage 3: V_max of every pair of the particle material from the rheometer's flow energy.
+struct VmaxStage {
+  bool asked = false; // [calibrate] rheometer given
+  bool ran = false;   // run (it waits for converged friction stages)
+  SearchResult result;
+  double vmax = 0.0; // the calibrated value, else the base config's
+  nlohmann::json json;
+  std::unique_ptr<config::Config> rheometer; // its config, a source of the avatar
+};
+
+VmaxStage vmax_stage(Study& st, const std::string& rheo, double mu_pp, double mu_pv,
+                     double vmax_base) {
+  const config::Config& cfg = st.cfg;
+  VmaxStage v;
+  v.vmax = vmax_base;
+  if (!cfg.has("calibrate", "measured_energy"))
+    throw InputError(cfg.source_file() + ": [calibrate] rheometer needs measured_energy");
+  const io::MeasuredData meas = io::read_measured_data(cfg.string("calibrate", "measured_energy"));
+  const double etol = cfg.real("calibrate", "energy_tolerance");
+  double target = 0.0;
+  v.result = st.stage(
+      "vmax", cfg.real("calibrate", "vmax_lo"), cfg.real("calibrate", "vmax_hi"), 0.0, etol, 0.0,
+      [&](double vm) {
+        ++st.trial;
+        const std::string run_dir =
+            (st.dir / "trials" / fmt::format("vmax-{:02d}-r0", st.trial)).string();
+        std::vector<std::string> ov = {
+            fmt::format("contact.{}.{}.friction={}", st.pm, st.pm, num(mu_pp)),
+            fmt::format("contact.{}.{}.friction={}", st.pm, st.wm, num(mu_pv)),
+            "output.dir=" + run_dir};
+        for (const std::string& other : {st.pm, st.wm, st.bm})
+          ov.push_back(fmt::format("contact.{}.{}.v_max={}", st.pm, other, num(vm)));
+        const config::Config c = st.load(rheo, ov, "rheometer");
+        scenarios::RunContext sub = st.ctx;
+        sub.quiet = sub.nested = true;
+        const scenarios::RheometerOutcome o = scenarios::rheometer_experiment(c, sub);
+        const EnergyMatch m = match_energy(o, meas);
+        target = m.measured;
+        // The search runs on the relative misfit: 0 is the target.
+        const double misfit = m.simulated / m.measured - 1.0;
+        st.log->row({"vmax", std::to_string(st.trial), "0", num(mu_pp), num(mu_pv), num(vm),
+                     num(m.simulated), num(m.measured), "J", std::to_string(o.height.size()),
+                     fmt::format("{:.1f}", o.wall_seconds), run_dir});
+        if (st.root && !st.ctx.quiet)
+          std::printf("pstac: vmax trial %d: V_max = %.4g m/s -> flow energy %.4g mJ "
+                      "(measured %.4g mJ at the same depth, misfit %+.1f %%)\n",
+                      st.trial, vm, m.simulated * 1e3, m.measured * 1e3, 100 * misfit);
+        std::fflush(stdout);
+        return summarize(vm, {misfit});
+      });
+  v.ran = true;
+  v.json = stage_json(v.result, 0.0, etol);
+  v.json["measured_energy_J"] = target;
+  if (v.result.converged) v.vmax = v.result.x;
+  v.rheometer = std::make_unique<config::Config>(st.load(rheo, {}, "rheometer"));
+  return v;
+}
+
+// The avatar (materials and pairs of the base configs with the calibrated values),
+// calibration.json and the closing lines.
+void write_results(Study& st, const Targets& g, const SearchResult& s1, const SearchResult& s2,
+                   const VmaxStage& s3, double mu_pp, double mu_pv, const config::Config& base1,
+                   const config::Config& base2, bool ok, nlohmann::json& summary) {
+  const config::Config& cfg = st.cfg;
   Replacements rep;
   rep["contact." + st.pm + "." + st.pm]["friction"] = num(mu_pp);
   rep["contact." + st.pm + "." + st.wm]["friction"] = num(mu_pv);
-  if (!rheo.empty() && s3.converged)
+  if (s3.ran && s3.result.converged)
     for (const std::string& other : {st.pm, st.wm, st.bm})
-      rep["contact." + st.pm + "." + other]["v_max"] = fmt::format("{:.6g}mm/s", vmax * 1e3);
-  const config::Config base1 = st.load(ve1, {}, "pile");
+      rep["contact." + st.pm + "." + other]["v_max"] = fmt::format("{:.6g}mm/s", s3.vmax * 1e3);
   std::vector<const config::Config*> sources = {&base2, &base1};
-  if (rheo_cfg) sources.push_back(rheo_cfg.get());
+  if (s3.rheometer) sources.push_back(s3.rheometer.get());
   std::vector<std::string> notes = {
       "Virtual avatar of '" + st.pm + "' written by pstac's calibration study (" +
           cfg.source_file() + ").",
       s1.history.empty()
           ? fmt::format("mu_pp = {}: fixed in the study config, not calibrated", num(mu_pp))
           : fmt::format("mu_pp = {} from VE1 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}",
-                        num(mu_pp), s1.best.mean, t1, tol, s1.converged ? "" : " NOT CONVERGED"),
+                        num(mu_pp), s1.best.mean, g.ve1, g.tol,
+                        s1.converged ? "" : " NOT CONVERGED"),
       s2.history.empty()
           ? fmt::format("mu_pv = {}: fixed in the study config, not calibrated", num(mu_pv))
           : fmt::format("mu_pv = {} from VE2 ({:.2f} deg, target {:.2f} +- {:.2f} deg){}",
-                        num(mu_pv), s2.best.mean, t2, tol, s2.converged ? "" : " NOT CONVERGED"),
-      rheo.empty() ? std::string("V_max not calibrated (no rheometer stage): base value kept.")
-                   : fmt::format("V_max = {:.4g} mm/s from the flow energy{}", vmax * 1e3,
-                                 s3.converged ? "" : " NOT CONVERGED"),
+                        num(mu_pv), s2.best.mean, g.ve2, g.tol,
+                        s2.converged ? "" : " NOT CONVERGED"),
+      !s3.ran ? std::string(s3.asked ? "V_max not calibrated (the friction stages did not "
+                                       "converge): base value kept."
+                                     : "V_max not calibrated (no rheometer stage): base value "
+                                       "kept.")
+              : fmt::format("V_max = {:.4g} mm/s from the flow energy{}", s3.vmax * 1e3,
+                            s3.result.converged ? "" : " NOT CONVERGED"),
       "Every trial: trials.csv in the study directory. Use: 'include = FILE' in a config."};
   std::filesystem::path avatar = cfg.string("calibrate", "avatar");
   if (avatar.is_relative()) avatar = st.dir / avatar;
   summary["avatar"] = avatar.string();
   summary["mu_pp"] = mu_pp;
   summary["mu_pv"] = mu_pv;
-  summary["v_max_m_per_s"] = vmax;
-  if (st.root) {
-    io::write_text_atomic(avatar, avatar_ini(sources, rep, notes));
-    io::write_json_atomic(st.dir / "calibration.json", summary);
-    if (!ctx.nested) {
-      std::printf("pstac: calibration %s: mu_pp = %s, mu_pv = %s, V_max = %.4g mm/s\n",
-                  ok ? "converged" : "did NOT converge", num(mu_pp).c_str(), num(mu_pv).c_str(),
-                  vmax * 1e3);
-      std::printf("pstac: avatar %s, trials %s\n", avatar.c_str(), (st.dir / "trials.csv").c_str());
-    }
-    if (!ctx.quiet)
-      std::printf("pstac: plot the trial history with: /usr/bin/python3 "
-                  "scripts/plot_calibration.py %s\n",
-                  st.dir.c_str());
+  summary["v_max_m_per_s"] = s3.vmax;
+  if (!st.root) return;
+  io::write_text_atomic(avatar, avatar_ini(sources, rep, notes));
+  io::write_json_atomic(st.dir / "calibration.json", summary);
+  if (!st.ctx.nested) {
+    std::printf("pstac: calibration %s: mu_pp = %s, mu_pv = %s, V_max = %.4g mm/s\n",
+                ok ? "converged" : "did NOT converge", num(mu_pp).c_str(), num(mu_pv).c_str(),
+                s3.vmax * 1e3);
+    std::printf("pstac: avatar %s, trials %s\n", avatar.c_str(), (st.dir / "trials.csv").c_str());
   }
+  if (!st.ctx.quiet)
+    std::printf("pstac: plot the trial history with: /usr/bin/python3 "
+                "scripts/plot_calibration.py %s\n",
+                st.dir.c_str());
+}
+
+// The phases: VE1 (mu_pp), VE2 (mu_pv), the coupled step when VE2's ceiling misses, V_max
+// from the rheometer (optional), then the avatar.
+int run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  Study st(cfg, ctx);
+  open_study(st);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double deg = M_PI / 180.0;
+  Targets g;
+  g.ve1 = cfg.real("calibrate", "target_ve1") / deg;
+  g.ve2 = cfg.real("calibrate", "target_ve2") / deg;
+  g.tol = cfg.real("calibrate", "tolerance") / deg;
+  g.res = cfg.real("calibrate", "mu_resolution");
+  const std::string ve1 = cfg.string("calibrate", "ve1"), ve2 = cfg.string("calibrate", "ve2");
+  // VE1 never touches the plate material, so mu_pv there is the base config's: read it.
+  const config::Config base2 = st.load(ve2, {}, "pile");
+  const double mu_pv0 = base2.real("contact." + st.pm + "." + st.wm, "friction");
+
+  SearchResult s1 =
+      cfg.real("calibrate", "mu_pp") > 0.0
+          ? fixed_stage(cfg.real("calibrate", "mu_pp"))
+          : st.stage("ve1", cfg.real("calibrate", "mu_pp_lo"), cfg.real("calibrate", "mu_pp_hi"),
+                     g.ve1, g.tol, g.res,
+                     [&](double mu) { return st.repose_trial("ve1", ve1, mu, mu_pv0, mu); });
+  const double mu_pp1 = s1.x;
+  SearchResult s2;
+  if (cfg.real("calibrate", "mu_pv") > 0.0)
+    s2 = fixed_stage(cfg.real("calibrate", "mu_pv"));
+  else if (s1.converged)
+    s2 = st.stage("ve2", cfg.real("calibrate", "mu_pv_lo"), cfg.real("calibrate", "mu_pv_hi"),
+                  g.ve2, g.tol, g.res,
+                  [&](double mu) { return st.repose_trial("ve2", ve2, mu_pp1, mu, mu); });
+  const nlohmann::json coupled = coupled_step(st, g, ve1, ve2, mu_pv0, s1, s2);
+
+  nlohmann::json summary;
+  summary["study"] = "calibrate";
+  summary["stages"]["mu_pp"] = stage_json(s1, g.ve1, g.tol);
+  summary["stages"]["mu_pv"] = stage_json(s2, g.ve2, g.tol);
+  if (!coupled.is_null()) summary["stages"]["coupled"] = coupled;
+  const double mu_pp = s1.x;
+  const double mu_pv = s1.converged ? s2.x : mu_pv0;
+
+  const std::string rheo =
+      cfg.has("calibrate", "rheometer") ? cfg.string("calibrate", "rheometer") : "";
+  const double vmax_base = base2.real("contact." + st.pm + "." + st.pm, "v_max");
+  VmaxStage s3;
+  s3.vmax = vmax_base;
+  if (!rheo.empty() && s1.converged && s2.converged) {
+    s3 = vmax_stage(st, rheo, mu_pp, mu_pv, vmax_base);
+    summary["stages"]["v_max"] = s3.json;
+  }
+  s3.asked = !rheo.empty();
+  const bool ok = s1.converged && s2.converged && (rheo.empty() || s3.result.converged);
+  summary["converged"] = ok;
+  summary["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const config::Config base1 = st.load(ve1, {}, "pile");
+  write_results(st, g, s1, s2, s3, mu_pp, mu_pv, base1, base2, ok, summary);
   return ok ? 0 : 3;
 }
 

@@ -89,12 +89,18 @@ PSTAC_HD ContactOutput contact_force(const PairParams& p, const ContactInput& c,
     const double kt = p.normal == NormalLaw::Hertz
                           ? mindlin_stiffness(p, equivalent_radius(c.r_i, c.r_j), c.overlap)
                           : p.kt_ratio * nr.stiffness;
+    const double gt = p.gt_ratio * nr.damping, limit = p.friction * fn_abs;
+#ifdef __CUDA_ARCH__
+    // Device code has no storage for the micro-slip branch state, and select_backend() refuses
+    // a run that uses the law on the GPU; leaving it out of the device build keeps the force
+    // kernels' register count as it was.
+    const TangentialResult tr = tangential_history(kt, gt, limit, c.n, v_t, c.dt, h.tangential);
+#else
     const TangentialResult tr =
         p.tangential == TangentialLaw::History
-            ? tangential_history(kt, p.gt_ratio * nr.damping, p.friction * fn_abs, c.n, v_t, c.dt,
-                                 h.tangential)
-            : tangential_microslip(kt, p.gt_ratio * nr.damping, p.friction * fn_abs, c.n, v_t, c.dt,
-                                   h.tangential, h.microslip);
+            ? tangential_history(kt, gt, limit, c.n, v_t, c.dt, h.tangential)
+            : tangential_microslip(kt, gt, limit, c.n, v_t, c.dt, h.tangential, h.microslip);
+#endif
     ft = tr.force;
     out.sliding = tr.sliding;
     break;
