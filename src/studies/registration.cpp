@@ -3,6 +3,7 @@
 #include "scenarios/registry.hpp"
 #include "studies/calibration.hpp"
 #include "studies/diagnosis.hpp"
+#include "studies/farm.hpp"
 #include "studies/fill_height.hpp"
 #include "studies/synthesize.hpp"
 
@@ -24,6 +25,14 @@ void register_studies() {
                            "study: what the model gets wrong against measured data; screens, "
                            "fits and selects model extensions on held-out data",
                            &diagnosis_schema, &diagnosis_run});
+  scenarios::add_scenario({"farm",
+                           "study: a design of simulations (full factorial, Latin hypercube, "
+                           "Sobol) over a base config, run by groups of ranks into one table",
+                           &farm_schema,
+                           &farm_run,
+                           {},
+                           nullptr,
+                           &farm_check});
 }
 
 } // namespace pstac::studies

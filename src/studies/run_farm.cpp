@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "pstac/build_info.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
@@ -15,10 +16,13 @@ namespace pstac::studies {
 
 namespace {
 
-std::string encode(const scenarios::Outputs& o) {
+// The outputs, then the run's wall time under a name no scenario output has.
+constexpr const char* kWall = "@wall_time_s";
+
+std::string encode(const scenarios::Outputs& o, double wall) {
   std::string s;
   for (const auto& [name, v] : o) s += fmt::format("{}{}={:.17g}", s.empty() ? "" : ";", name, v);
-  return s;
+  return s + fmt::format("{}{}={:.6g}", s.empty() ? "" : ";", kWall, wall);
 }
 
 scenarios::Outputs decode(const std::string& s) {
@@ -72,6 +76,11 @@ RunFarm::RunFarm(MPI_Comm comm, int ranks_per_run, std::filesystem::path dir, bo
     FarmResult r;
     r.ok = line.substr(t1 + 1, t2 - t1 - 1) == "ok";
     r.outputs = decode(line.substr(t2 + 1));
+    if (auto w = r.outputs.find(kWall); w != r.outputs.end()) {
+      r.wall_seconds = w->second;
+      r.outputs.erase(w);
+    }
+    r.ran = true;
     if (r.ok) cache_[line.substr(0, t1)] = r; // failed runs are tried again
   }
   if (rank_ == 0) {
@@ -112,8 +121,15 @@ std::string RunFarm::key_of(const FarmJob& job) {
 void RunFarm::append_log(const std::string& key, const FarmResult& r) {
   if (!log_) return;
   std::fprintf(log_, "%s\t%s\t%s\n", key.c_str(), r.ok ? "ok" : "failed",
-               encode(r.outputs).c_str());
+               encode(r.outputs, r.wall_seconds).c_str());
   std::fflush(log_);
+}
+
+std::vector<FarmResult> RunFarm::lookup(const std::vector<FarmJob>& jobs) {
+  std::vector<FarmResult> out(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (auto it = cache_.find(key_of(jobs[i])); it != cache_.end()) out[i] = it->second;
+  return out;
 }
 
 std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
@@ -135,7 +151,8 @@ std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
       todo.push_back(i);
     }
   }
-  // Every job's outputs travel as a fixed-width row: status, then the scenario's outputs in
+  // Every job's outputs travel as a fixed-width row: status, wall time, then the scenario's
+  // outputs in
   // its declared order. Each group's rank 0 fills the rows of its jobs; a sum gathers them.
   auto info_of = [&](std::size_t i) -> const scenarios::ScenarioInfo& {
     const scenarios::ScenarioInfo* s = scenarios::find(jobs[i].scenario);
@@ -143,8 +160,9 @@ std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
       throw InputError("scenario '" + jobs[i].scenario + "' has no outputs a study can read");
     return *s;
   };
-  std::size_t width = 1;
-  for (std::size_t i : todo) width = std::max(width, info_of(i).outputs.size() + 1);
+  constexpr std::size_t kFirst = 2; // status, wall time
+  std::size_t width = kFirst;
+  for (std::size_t i : todo) width = std::max(width, info_of(i).outputs.size() + kFirst);
   std::vector<double> buf(todo.size() * width, 0.0);
   std::vector<double> nan_flag(buf.size(), 0.0); // NaN does not survive a sum: sent apart
   for (std::size_t t = 0; t < todo.size(); ++t) {
@@ -154,8 +172,11 @@ std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
     double* row = buf.data() + t * width;
     std::vector<std::string> ov = job.overrides;
     // Scenarios that write a run directory get their own under dir/runs.
-    if (s.name != "impact")
+    const bool own_dir = std::any_of(
+        ov.begin(), ov.end(), [](const std::string& o) { return o.rfind("output.dir=", 0) == 0; });
+    if (s.name != "impact" && !own_dir)
       ov.push_back("output.dir=" + (dir_ / "runs" / fmt::format("{:06d}", next_dir_ + t)).string());
+    const double started = MPI_Wtime();
     try {
       const config::Config cfg = config::load(job.config, ov, &scenarios::schema_of, group_comm_);
       if (cfg.scenario() != s.name)
@@ -167,18 +188,20 @@ std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
       const scenarios::Outputs o = s.measure(cfg, ctx);
       if (group_rank_ == 0) {
         row[0] = 1.0;
+        row[1] = MPI_Wtime() - started;
         for (std::size_t k = 0; k < s.outputs.size(); ++k) {
           const auto it = o.find(s.outputs[k].name);
           const double v = it == o.end() ? std::nan("") : it->second;
           if (std::isnan(v))
-            nan_flag[t * width + k + 1] = 1.0;
+            nan_flag[t * width + k + kFirst] = 1.0;
           else
-            row[k + 1] = v;
+            row[k + kFirst] = v;
         }
       }
     } catch (const std::exception& e) {
       if (group_rank_ == 0) {
         row[0] = -1.0;
+        row[1] = MPI_Wtime() - started;
         std::fprintf(stderr, "pstac: study run failed (%s): %s\n", keys[todo[t]].c_str(), e.what());
       }
     }
@@ -196,10 +219,12 @@ std::vector<FarmResult> RunFarm::run(const std::vector<FarmJob>& jobs) {
     const double* row = buf.data() + t * width;
     FarmResult r;
     r.ok = row[0] > 0.0;
+    r.ran = true;
+    r.wall_seconds = row[1];
     if (r.ok)
       for (std::size_t k = 0; k < s.outputs.size(); ++k)
         r.outputs[s.outputs[k].name] =
-            nan_flag[t * width + k + 1] > 0.0 ? std::nan("") : row[k + 1];
+            nan_flag[t * width + k + kFirst] > 0.0 ? std::nan("") : row[k + kFirst];
     out[i] = r;
     if (r.ok) cache_[keys[i]] = r;
     if (rank_ == 0) append_log(keys[i], r);

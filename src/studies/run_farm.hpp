@@ -21,13 +21,16 @@ struct FarmJob {
 struct FarmResult {
   bool ok = false;
   scenarios::Outputs outputs; // every output of the scenario (NaN where undefined)
+  double wall_seconds = 0.0;  // of the run (for a result from the log: of the logged run)
+  bool ran = false;           // run (now or in the log); false: never run
 };
 
 class RunFarm {
 public:
   // Collective over `comm`. The ranks are split into groups of `ranks_per_run` (the last
   // group may be smaller); each group runs one job at a time on its own communicator.
-  // `dir`: run directories go to dir/runs/NNNNNN for scenarios that write them, and the log
+  // `dir`: run directories go to dir/runs/NNNNNN for scenarios that write them (unless the
+  // job's overrides set output.dir themselves), and the log
   // to dir/runs.tsv; with `resume`, finished runs found in that log are not run again. A run
   // is known by its config's path and content (every value, included files too), its
   // overrides and the pstac build (git describe at configure time): editing a config or
@@ -40,6 +43,9 @@ public:
   // Runs the jobs (cached ones are not rerun) and returns every result on every rank.
   // A job whose run throws gets ok = false; its message is printed by the rank that saw it.
   std::vector<FarmResult> run(const std::vector<FarmJob>& jobs);
+
+  // The logged result of each job, running nothing (ran = false where the log has none).
+  std::vector<FarmResult> lookup(const std::vector<FarmJob>& jobs);
 
   long runs() const { return runs_; }             // simulations run by this farm
   long cache_hits() const { return cache_hits_; } // jobs answered from the cache or the log

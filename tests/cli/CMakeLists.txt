@@ -28,6 +28,10 @@ endfunction()
 if(TARGET pstac)
   pstac_script_test("cli/pile_run_directory" check_pile_run.sh pile_run unit 400
                     SKIP_RETURN_CODE 77)
+  # The farm study: designs, table, resume, retry, kill and restart.
+  pstac_script_test("cli/farm" check_farm.sh farm mpi 600)
+  # The same through a real one-node Slurm (array + dependent gather); needs root to start it.
+  pstac_script_test("cli/farm_slurm" check_farm_slurm.sh farm_slurm mpi 600 RUN_SERIAL TRUE)
   # The rest check: a pile with a tangential spring ends at rest, a pure-slider pile creeps.
   pstac_script_test("cli/pile_rest_check" check_pile_rest.sh pile_rest unit 400)
   # Moving meshes on 1, 2 and 4 ranks: the same particles and mesh force history.
