@@ -379,6 +379,7 @@ int farm_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     return failed == 0 ? 0 : 3;
   }
   std::size_t missing = 0;
+  long from_log = farm.cache_hits();
   if (gather) {
     // Every point from the log: what no farm or array task ran is missing.
     const std::vector<FarmResult> logged = farm.lookup(jobs);
@@ -386,6 +387,7 @@ int farm_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
       res[p] = logged[p];
       if (!res[p].ok) ++missing;
     }
+    from_log += static_cast<long>(jobs.size() - missing);
   }
   if (root) {
     io::write_text_atomic(dir / "results.csv", results_table(d, res, dirs));
@@ -399,14 +401,14 @@ int farm_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     j["missing"] = missing;
     j["retried"] = retried;
     j["runs"] = farm.runs();
-    j["from_log_or_cache"] = farm.cache_hits();
+    j["from_log_or_cache"] = from_log;
     j["groups"] = farm.groups();
     j["wall_time_s"] = wall;
     io::write_json_atomic(dir / "farm.json", j);
     if (!ctx.nested)
       std::printf("pstac: farm: %zu points, %zu failed, %ld runs (%ld from the log); results in "
                   "%s\n",
-                  d.points.size(), failed, farm.runs(), farm.cache_hits(),
+                  d.points.size(), failed, farm.runs(), from_log,
                   (dir / "results.csv").c_str());
   }
   if (root && missing > 0 && !ctx.nested)

@@ -51,7 +51,8 @@ try:
 except OSError as e:
     print(f"FAIL  no gathered results: {e}")
     sys.exit(1)
-ok = len(rows) == 4 and all(r["status"] == "ok" for r in rows) and j["missing"] == 0 and j["runs"] == 0
+ok = (len(rows) == 4 and all(r["status"] == "ok" for r in rows) and j["missing"] == 0 and
+      j["runs"] == 0 and j["from_log_or_cache"] == 4)
 print(("PASS" if ok else "FAIL") + f"  gathered {len(rows)} points from the array "
       f"({sum(r['status'] == 'ok' for r in rows)} ok, {j['missing']} missing, "
       f"{j['runs']} run by the gather)")
