@@ -65,6 +65,7 @@ pstac_unit_tests(test_studies studies pstac_studies)
 pstac_mpi_tests(test_mpi_core core pstac_core)
 pstac_mpi_tests(test_mpi_io io pstac_io)
 pstac_mpi_tests(test_mpi_dem dem pstac_scenarios)
+pstac_mpi_tests(test_mpi_studies studies pstac_studies)
 
 # Command-line and broken-config tests run the real executable (see tests/cli/).
 add_subdirectory(cli)

@@ -6,6 +6,7 @@
 #include "studies/farm.hpp"
 #include "studies/fill_height.hpp"
 #include "studies/synthesize.hpp"
+#include "studies/train.hpp"
 
 namespace pstac::studies {
 
@@ -33,6 +34,12 @@ void register_studies() {
                            {},
                            nullptr,
                            &farm_check});
+  scenarios::add_scenario({"train",
+                           "study: a surrogate network (thesis table 7.4) fitted to a results "
+                           "table, trained data-parallel over the ranks",
+                           &train_schema, &train_run});
+  scenarios::add_scenario({"predict", "study: a trained surrogate evaluated at new inputs",
+                           &predict_schema, &predict_run});
 }
 
 } // namespace pstac::studies

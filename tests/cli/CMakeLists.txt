@@ -30,6 +30,8 @@ if(TARGET pstac)
                     SKIP_RETURN_CODE 77)
   # The farm study: designs, table, resume, retry, kill and restart.
   pstac_script_test("cli/farm" check_farm.sh farm mpi 600)
+  # The surrogate studies: train on 1 and 2 ranks, predict, a table with a missing output.
+  pstac_script_test("cli/train_predict" check_train.sh train mpi 300)
   # The same through a real one-node Slurm (array + dependent gather); needs root to start it.
   pstac_script_test("cli/farm_slurm" check_farm_slurm.sh farm_slurm mpi 600 RUN_SERIAL TRUE)
   # The rest check: a pile with a tangential spring ends at rest, a pure-slider pile creeps.
