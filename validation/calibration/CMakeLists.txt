@@ -14,8 +14,12 @@ if(TARGET pstac)
     add_test(NAME validation/${name}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_calibration.sh $<TARGET_FILE:pstac>
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${size} ${size})
+    # Alone (RUN_SERIAL): two 2-rank studies side by side on 2 cores run 2.4 times slower each
+    # (ranks that wait for each other's halo lose their time slices), and on a machine at twice
+    # the load a 2-rank run is already 4 times slower (5.8 s -> 24 s for one VE run), which
+    # took the ve1 stage past its timeout when it shared the cores with ve2.
     set_tests_properties(validation/${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
                          ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
-                         FAIL_REGULAR_EXPRESSION "FAIL ")
+                         FAIL_REGULAR_EXPRESSION "FAIL " RUN_SERIAL TRUE)
   endforeach()
 endif()
