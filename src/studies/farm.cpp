@@ -99,10 +99,6 @@ struct Design {
   std::vector<std::string> outputs; // in the table
 };
 
-std::string where(const config::Config& cfg, const std::string& section, const std::string& key) {
-  return cfg.where(section, key);
-}
-
 double parse_si(const std::string& text, Dim dim, const std::string& at) {
   std::string err;
   const std::optional<double> v = units::parse(trim_text(text), dim, err);
@@ -116,7 +112,7 @@ DesignFactor read_factor(const config::Config& cfg, const std::string& name,
   DesignFactor f;
   f.name = name;
   f.key = cfg.string(sec, "key");
-  const config::KeySpec& spec = require_key(scenario, f.key, where(cfg, sec, "key"));
+  const config::KeySpec& spec = require_key(scenario, f.key, cfg.where(sec, "key"));
   const bool numeric = spec.type == Type::Real || spec.type == Type::Integer;
   dim = numeric ? spec.dim : Dim::None;
   f.integer = spec.type == Type::Integer;
@@ -126,24 +122,24 @@ DesignFactor read_factor(const config::Config& cfg, const std::string& name,
     const std::string& text = cfg.string(sec, "levels");
     f.levels = split_list(text, text.find(';') != std::string::npos ? ';' : ',');
     if (f.levels.empty())
-      throw InputError(where(cfg, sec, "levels") +
+      throw InputError(cfg.where(sec, "levels") +
                        ": a full_factorial design needs the factor's levels");
     for (const std::string& l : f.levels)
-      f.level_si.push_back(numeric ? parse_si(l, dim, where(cfg, sec, "levels")) : std::nan(""));
+      f.level_si.push_back(numeric ? parse_si(l, dim, cfg.where(sec, "levels")) : std::nan(""));
     return f;
   }
   if (!numeric)
-    throw InputError(where(cfg, sec, "key") + ": '" + f.key +
+    throw InputError(cfg.where(sec, "key") + ": '" + f.key +
                      "' is not a number; an lhs or sobol design needs numeric factors (a "
                      "full_factorial one takes levels of any kind)");
   const std::vector<std::string> r = split_list(cfg.string(sec, "range"));
   if (r.size() != 2)
-    throw InputError(where(cfg, sec, "range") + ": expected 'LO, HI' for an lhs or sobol design");
-  f.lo = parse_si(r[0], dim, where(cfg, sec, "range"));
-  f.hi = parse_si(r[1], dim, where(cfg, sec, "range"));
-  if (!(f.lo < f.hi)) throw InputError(where(cfg, sec, "range") + ": LO must be below HI");
+    throw InputError(cfg.where(sec, "range") + ": expected 'LO, HI' for an lhs or sobol design");
+  f.lo = parse_si(r[0], dim, cfg.where(sec, "range"));
+  f.hi = parse_si(r[1], dim, cfg.where(sec, "range"));
+  if (!(f.lo < f.hi)) throw InputError(cfg.where(sec, "range") + ": LO must be below HI");
   if (f.log && !(f.lo > 0.0))
-    throw InputError(where(cfg, sec, "scale") + ": a log scale needs a positive range");
+    throw InputError(cfg.where(sec, "scale") + ": a log scale needs a positive range");
   return f;
 }
 
@@ -163,7 +159,7 @@ Design read_design(const config::Config& cfg, MPI_Comm comm) {
   d.scenario = base.scenario();
   d.info = scenarios::find(d.scenario);
   if (!d.info || !d.info->measure)
-    throw InputError(where(cfg, "farm", "base") + ": scenario '" + d.scenario +
+    throw InputError(cfg.where("farm", "base") + ": scenario '" + d.scenario +
                      "' has no outputs a farm can tabulate (pile, rheometer and impact have)");
   const std::string t = cfg.string("design", "type");
   const DesignType type = t == "lhs"     ? DesignType::LatinHypercube
@@ -171,7 +167,7 @@ Design read_design(const config::Config& cfg, MPI_Comm comm) {
                                          : DesignType::FullFactorial;
   const long points = static_cast<long>(cfg.integer("design", "points"));
   if (type != DesignType::FullFactorial && points < 1)
-    throw InputError(where(cfg, "design", "points") + ": an " + t + " design needs points >= 1");
+    throw InputError(cfg.where("design", "points") + ": an " + t + " design needs points >= 1");
   const std::vector<std::string> names = cfg.instances("factor");
   if (names.empty()) throw InputError(cfg.source_file() + ": a farm needs [factor.NAME] sections");
   for (const std::string& n : names) {
@@ -186,7 +182,7 @@ Design read_design(const config::Config& cfg, MPI_Comm comm) {
     d.outputs = split_list(want);
     for (const std::string& o : d.outputs)
       if (!d.info->output(o))
-        throw InputError(where(cfg, "farm", "outputs") + ": '" + o + "' is not an output of " +
+        throw InputError(cfg.where("farm", "outputs") + ": '" + o + "' is not an output of " +
                          d.scenario);
   }
   for (std::size_t p = 0; p < d.points.size(); ++p) {
@@ -408,8 +404,7 @@ int farm_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     if (!ctx.nested)
       std::printf("pstac: farm: %zu points, %zu failed, %ld runs (%ld from the log); results in "
                   "%s\n",
-                  d.points.size(), failed, farm.runs(), from_log,
-                  (dir / "results.csv").c_str());
+                  d.points.size(), failed, farm.runs(), from_log, (dir / "results.csv").c_str());
   }
   if (root && missing > 0 && !ctx.nested)
     std::printf("pstac: farm: %zu point(s) are not in runs.tsv (never run, or failed): "

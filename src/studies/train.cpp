@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/summary_json.hpp"
 #include "studies/binding.hpp"
+#include "studies/design.hpp"
 #include "studies/results_table.hpp"
 #include "studies/surrogate_model.hpp"
 
@@ -128,11 +129,11 @@ std::vector<std::pair<std::string, std::string>> assignments(const std::string& 
   return out;
 }
 
-// [predict] grid "name LO HI N, ...": every combination, as 'name=value, ...' points (the last
-// input fastest). Every input of the model must have an axis.
-std::vector<std::string> grid_points(const config::Config& cfg, const SurrogateModel& m) {
+// [predict] grid "name LO HI N, ...": every combination of the axes, the last input fastest
+// (the full-factorial expansion of the farm's designs). Every input of the model needs an axis.
+Eigen::MatrixXd grid_inputs(const config::Config& cfg, const SurrogateModel& m) {
   const std::string where = cfg.where("predict", "grid");
-  std::vector<std::vector<std::string>> axes(m.inputs.size());
+  std::vector<DesignFactor> axes(m.inputs.size());
   for (const std::string& item : split_list(cfg.string("predict", "grid"))) {
     std::istringstream in(item);
     std::string name;
@@ -144,31 +145,52 @@ std::vector<std::string> grid_points(const config::Config& cfg, const SurrogateM
     const auto it = std::find(m.inputs.begin(), m.inputs.end(), name);
     if (it == m.inputs.end())
       throw InputError(where + ": '" + name + "' is not an input of the model");
-    auto& axis = axes[static_cast<std::size_t>(it - m.inputs.begin())];
-    for (long k = 0; k < n; ++k)
-      axis.push_back(
-          fmt::format("{}={:.10g}", name,
-                      lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(n - 1)));
-  }
-  std::size_t total = 1;
-  for (std::size_t c = 0; c < axes.size(); ++c) {
-    if (axes[c].empty())
-      throw InputError(where + ": no axis for the model's input '" + m.inputs[c] + "'");
-    total *= axes[c].size();
-  }
-  std::vector<std::string> points;
-  for (std::size_t i = 0; i < total; ++i) {
-    std::string p;
-    std::size_t rest = i;
-    std::vector<std::string> parts(axes.size());
-    for (std::size_t c = axes.size(); c-- > 0;) {
-      parts[c] = axes[c][rest % axes[c].size()];
-      rest /= axes[c].size();
+    DesignFactor& axis = axes[static_cast<std::size_t>(it - m.inputs.begin())];
+    axis.name = name;
+    for (long k = 0; k < n; ++k) {
+      axis.level_si.push_back(lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(n - 1));
+      axis.levels.emplace_back();
     }
-    for (const auto& q : parts) p += (p.empty() ? "" : ", ") + q;
-    points.push_back(p);
   }
-  return points;
+  for (std::size_t c = 0; c < axes.size(); ++c)
+    if (axes[c].levels.empty())
+      throw InputError(where + ": no axis for the model's input '" + m.inputs[c] + "'");
+  const std::vector<DesignPoint> points = expand_design(DesignType::FullFactorial, axes, 0, 0);
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(points.size()),
+                    static_cast<Eigen::Index>(axes.size()));
+  for (std::size_t p = 0; p < points.size(); ++p)
+    for (std::size_t c = 0; c < axes.size(); ++c)
+      x(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(c)) = points[p].si[c];
+  return x;
+}
+
+// [predict] at "name=value, ...; ...": one row per point, every input given.
+Eigen::MatrixXd point_inputs(const config::Config& cfg, const SurrogateModel& m) {
+  const std::string where = cfg.where("predict", "at");
+  const std::vector<std::string> points = split_list(cfg.string("predict", "at"), ';');
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(points.size()),
+                    static_cast<Eigen::Index>(m.inputs.size()));
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    std::vector<bool> seen(m.inputs.size(), false);
+    for (const auto& [name, value] : assignments(points[p], where)) {
+      const auto it = std::find(m.inputs.begin(), m.inputs.end(), name);
+      if (it == m.inputs.end())
+        throw InputError(where + ": '" + name + "' is not an input of the model (" +
+                         fmt::format("{}", fmt::join(m.inputs, ", ")) + ")");
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0')
+        throw InputError(where + ": '" + value + "' is not a number");
+      const auto c = static_cast<std::size_t>(it - m.inputs.begin());
+      x(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(c)) = v;
+      seen[c] = true;
+    }
+    for (std::size_t c = 0; c < seen.size(); ++c)
+      if (!seen[c])
+        throw InputError(
+            fmt::format("{}: point {} does not give input '{}'", where, p + 1, m.inputs[c]));
+  }
+  return x;
 }
 
 // N-RMS % and R of each output on some rows.
@@ -325,32 +347,7 @@ int predict_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   const bool has_grid = !trim_text(cfg.string("predict", "grid")).empty();
   if (has_at == has_grid)
     throw InputError(cfg.source_file() + ": [predict] needs either `at` or `grid`");
-  const std::vector<std::string> points =
-      has_at ? split_list(cfg.string("predict", "at"), ';') : grid_points(cfg, m);
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(points.size()),
-                    static_cast<Eigen::Index>(m.inputs.size()));
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    std::vector<bool> seen(m.inputs.size(), false);
-    for (const auto& [name, value] : assignments(points[p], cfg.where("predict", "at"))) {
-      const auto it = std::find(m.inputs.begin(), m.inputs.end(), name);
-      if (it == m.inputs.end())
-        throw InputError(cfg.where("predict", "at") + ": '" + name +
-                         "' is not an input of the "
-                         "model (" +
-                         fmt::format("{}", fmt::join(m.inputs, ", ")) + ")");
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0')
-        throw InputError(cfg.where("predict", "at") + ": '" + value + "' is not a number");
-      const auto c = static_cast<std::size_t>(it - m.inputs.begin());
-      x(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(c)) = v;
-      seen[c] = true;
-    }
-    for (std::size_t c = 0; c < seen.size(); ++c)
-      if (!seen[c])
-        throw InputError(fmt::format("{}: point {} does not give input '{}'",
-                                     cfg.where("predict", "at"), p + 1, m.inputs[c]));
-  }
+  const Eigen::MatrixXd x = has_at ? point_inputs(cfg, m) : grid_inputs(cfg, m);
   const Eigen::MatrixXd y = m.predict(x);
   if (rank == 0) {
     const std::filesystem::path dir = cfg.string("output", "dir");

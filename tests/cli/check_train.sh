@@ -71,7 +71,7 @@ print(("PASS" if ok else "FAIL") + f"  predict at 2 new points: largest error {e
 raise SystemExit(0 if ok else 1)
 PY
 # A finished row without its output: a clear error naming the line.
-sed -e '5s/,ok,/,ok,/' -e '5s/^\([^,]*,[^,]*,[^,]*\),[^,]*,/\1,,/' table.csv >holed.csv
+sed -e '5s/^\([^,]*,[^,]*,[^,]*\),[^,]*,/\1,,/' table.csv >holed.csv
 "$exe" train.ini --set train.table=holed.csv --set output.dir=holed >holed.log 2>&1
 rc=$?
 if [[ $rc != 0 ]] && grep -q "holed.csv:5: column 'y' is empty in a finished row" holed.log; then

@@ -31,12 +31,12 @@ PSTAC_HD double microslip_stiffness(double k0, double limit, double t, double or
 // radius a shrinking), fe and t_o shrink with it, k0/k0_prev = a/a_prev, as in the simplified
 // model of Thornton, Cummins & Cleary (2011): a purely incremental force would keep its value
 // while the contact that carries it shrinks, and scaling with the normal load instead throws
-// away the tangential strain energy a rebounding sphere gets back (C&O test 4 at 5 degrees came
-// out with e_t = 0.71 against 0.94); a reversal of the tangential motion starts a
-// Masing branch at the current force; a Masing branch that passes the magnitude of its origin
-// rejoins the virgin curve (Masing's memory rule); the component of the displacement along the
-// force follows the branch stiffness, the perpendicular one the same tangent stiffness; then the
-// dashpot γt v_t is added and the total capped at the limit, the spring alone carrying it when
+// away more of the tangential strain energy a rebounding sphere gets back (C&O test 4 at 5
+// degrees: e_t = 0.71, against 0.76 with the radius ratio); a reversal of the tangential motion
+// starts a Masing branch at the current force; a Masing branch that passes the magnitude of its
+// origin rejoins the virgin curve (Masing's memory rule); the component of the displacement along
+// the force follows the branch stiffness, the perpendicular one the same tangent stiffness; then
+// the dashpot γt v_t is added and the total capped at the limit, the spring alone carrying it when
 // sliding (as in tangential_history()). k0 is the no-slip stiffness: Mindlin's 8 G* a for
 // Hertz contacts, kt_ratio · Kn for the linear law. The caller must zero the state when a
 // contact starts.

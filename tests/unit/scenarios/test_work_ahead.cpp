@@ -31,16 +31,13 @@ TEST_CASE("work ahead counts the particles a pour will still add", "[scenarios][
   const std::vector<dem::Inserter> late = {pour(1000, 1000.0, 5.0)};
   CHECK(particle_steps_ahead(late, 10.0, 0.0, 4.0, dt) == Approx(40.0 / dt));
   // The quickstart's pour (3000 at 2000/s) seen at 0.15 s with 300 particles in: to the
-  // 1.5 s pour end it adds 2700 over 1.35 s, then holds 3000 until 2.5 s. The time-proportional
-  // ETA assumed the work ahead was 15.7 times the work done (2.35 s / 0.15 s); in particle-steps
-  // it is 232 times (the quickstart's old ETA was 3x short, not 15x: the cost per particle-step
-  // falls as the pile settles and its neighbour lists are rebuilt less often).
+  // 1.5 s pour end it adds 2700 over 1.35 s, then holds 3000 until 2.5 s. (The time-proportional
+  // ETA this replaces assumed 2.35 s / 0.15 s = 15.7 times the work done; in particle-steps it is
+  // 232 times.)
   dem::Inserter q = pour(3000, 2000.0, 0.0);
   dem::Inserter::State st = q.state();
   st.inserted = 300;
   q.set_state(st);
-  const double done = 0.5 * 300.0 * 0.15 / dt; // 0..300 particles over 0.15 s
   const double ahead = (300.0 * 2.35 + 0.5 * 2700.0 * 1.35 + 2700.0 * 1.0) / dt;
   CHECK(particle_steps_ahead({q}, 300.0, 0.15, 2.5, dt) == Approx(ahead));
-  CHECK(ahead / done == Approx(232.33).epsilon(1e-3));
 }
