@@ -139,6 +139,9 @@ PSTAC_HD void sphere_mesh_contacts_sorted(const MeshView& m, const Vec3& x, doub
     if (!wanted[kind]) continue;
     for (int k = 0; k < n; ++k) {
       const int t = cand[k];
+      // A triangle is no nearer than its plane: most candidates under a particle (a fine
+      // substrate) are rejected by this one dot product before the closest-point search.
+      if (!(fabs(dot(x - m.vertices[m.triangles[3 * t]], m.normals[t])) < radius)) continue;
       const TriangleClosest cp = closest_on(m, t, x);
       if (!(cp.distance < radius)) continue;
       const MeshFeature feat = feature_of(m, t, cp.region);

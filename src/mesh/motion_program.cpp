@@ -8,7 +8,11 @@
 namespace pstac::mesh {
 
 ProgramMotion::ProgramMotion(const Vec3& axis, const Vec3& origin)
-    : axis_(unit_axis(axis, "program motion axis")), origin_(origin) {
+    : ProgramMotion(axis, origin, axis) {}
+
+ProgramMotion::ProgramMotion(const Vec3& axis, const Vec3& origin, const Vec3& travel)
+    : axis_(unit_axis(axis, "program motion axis")), origin_(origin),
+      travel_(unit_axis(travel, "program motion travel direction")) {
   set_time(0.0);
 }
 
@@ -38,12 +42,12 @@ void ProgramMotion::set_time(double t) {
   const double angle = angle_at(t);
   pose_.rotation = angle != 0.0 ? rotation_from_axis_angle(axis_, angle) : Mat3{};
   pose_.pivot = origin_;
-  pose_.position = origin_ + axis_ * travel_at(t);
+  pose_.position = origin_ + travel_ * travel_at(t);
   // The rates of the segment running at t (a half-open [start, end) interval).
   velocity_ = {};
   for (const Segment& s : segments_)
     if (t >= s.start && t < s.end) {
-      velocity_.linear = axis_ * s.axial_speed;
+      velocity_.linear = travel_ * s.axial_speed;
       velocity_.omega = axis_ * s.omega;
     }
   velocity_.centre = pose_.position;

@@ -3,6 +3,7 @@
 #include "scenarios/impact.hpp"
 #include "scenarios/pile.hpp"
 #include "scenarios/rheometer.hpp"
+#include "scenarios/spreading.hpp"
 
 #include <limits>
 
@@ -69,6 +70,9 @@ std::vector<ScenarioInfo>& registry() {
        &rheometer_check},
       {"impact", "one sphere hits a plane or a sphere: restitution, spin, rebound angle",
        &impact_schema, &impact_run, impact_outputs(), &impact_measure},
+      {"spreading", "a roller or blade spreads a powder layer; measures Ms, thk, Qs, Rq, porosity",
+       &spreading_schema, &spreading_run, spreading_outputs(), &spreading_measure,
+       &spreading_check},
   };
   return list;
 }
