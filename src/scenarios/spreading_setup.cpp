@@ -2,6 +2,7 @@
 
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
+#include "io/collective_error.hpp"
 #include "mesh/generators_solids.hpp"
 #include "mesh/generators_spreader.hpp"
 #include "mesh/height_map.hpp"
@@ -210,12 +211,8 @@ std::string first_hole(const dem::ProfileGrid& g, const std::vector<double>& h) 
   return "";
 }
 
-} // namespace
-
-SpreadingSetup build_spreading(const config::Config& cfg, MPI_Comm comm) {
-  SpreadingSetup out;
-  out.dem = build_dem(cfg, comm,
-                      {cfg.string(kS, "spreader_material"), cfg.string(kS, "substrate_material")});
+// The substrate, the spreader and the checks, on one rank; the same on every rank.
+void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup& out) {
   dem::Solver& solver = *out.dem.solver;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
@@ -355,6 +352,25 @@ SpreadingSetup build_spreading(const config::Config& cfg, MPI_Comm comm) {
                                  "({:.4g} s); leave it 0",
                                  cfg.where("simulation", "duration"), given, needed));
   out.dem.duration = std::max(given, needed);
+}
+
+} // namespace
+
+// The set-up depends only on the config and the files it names, so every rank fails alike;
+// the agreement prints the error once and lets every rank exit (as build_dem does).
+SpreadingSetup build_spreading(const config::Config& cfg, MPI_Comm comm) {
+  SpreadingSetup out;
+  out.dem = build_dem(cfg, comm,
+                      {cfg.string(kS, "spreader_material"), cfg.string(kS, "substrate_material")});
+  std::string error;
+  try {
+    build_bodies_here(cfg, comm, out);
+  } catch (const CollectiveInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  io::throw_input_if_any_failed(error, comm);
   return out;
 }
 
