@@ -10,4 +10,10 @@ if ! pkg-config --exists inih 2>/dev/null; then
   export PKG_CONFIG_PATH="$PWD/.deps/root/usr/lib/x86_64-linux-gnu/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
   export LD_LIBRARY_PATH="$PWD/.deps/root/usr/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 fi
+# The studies (in pstac) include a few header-only Boost parts (Random's Sobol, Math's
+# distributions); where the machine has no Boost, the headers they need are carried in
+# .deps/boost/include (copied from Debian's libboost-dev by the closure g++ -M lists).
+if [[ ! -f /usr/include/boost/version.hpp && -d .deps/boost/include ]]; then
+  export CXXFLAGS="${CXXFLAGS:+$CXXFLAGS }-isystem $PWD/.deps/boost/include"
+fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

@@ -296,6 +296,9 @@ void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup&
     // Facets about one particle diameter long: the facets' sagitta d² / (4 D) stays below 1 %
     // of d for any roller wider than 25 d.
     r.n_theta = std::max(48, static_cast<int>(std::ceil(M_PI * r.diameter / dmax)));
+    // One cell along the axis: a facet is exact along its length, and long facets keep each
+    // particle's candidate list to the few strips beside it (the GPU tests every triangle).
+    r.n_length = 1;
     tool = mesh::make_roller(r);
     origin = r.center;
     out.half_width = 0.5 * r.diameter;
