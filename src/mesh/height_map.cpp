@@ -212,8 +212,11 @@ double rms_roughness(const HeightMap& m) {
   return m.z.empty() ? 0.0 : std::sqrt(s / static_cast<double>(m.z.size()));
 }
 
-TriMesh height_map_mesh(const HeightMap& m, double y_margin) {
+TriMesh height_map_mesh(const HeightMap& m, double y_margin, const HeightMapPit* pit) {
   if (m.nx < 2 || m.ny < 1) throw InputError("height map mesh: needs at least 2 × 1 nodes");
+  if (pit && !(pit->i0 > 0 && pit->i0 < pit->i1 && pit->i1 < m.nx - 1))
+    throw InputError("height map mesh: the pit must lie inside the surface, with surface on "
+                     "both sides of it");
   const int extra = y_margin > 0.0 ? static_cast<int>(std::ceil(y_margin / m.dy)) : 0;
   const int j0 = -extra, j1 = m.ny + extra; // rows j0 .. j1 inclusive
   std::vector<Vec3> v;
@@ -223,9 +226,30 @@ TriMesh height_map_mesh(const HeightMap& m, double y_margin) {
   std::vector<Tri> tris;
   for (int j = j0; j < j1; ++j)
     for (int i = 0; i + 1 < m.nx; ++i) {
+      if (pit && i >= pit->i0 && i < pit->i1) continue;
       tris.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
       tris.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
+  if (pit) {
+    // Each wall: the surface's nodes of its column on top, a row of new nodes at the bottom.
+    for (int side = 0; side < 2; ++side) {
+      const int i = side == 0 ? pit->i0 : pit->i1;
+      const int b0 = static_cast<int>(v.size());
+      for (int j = j0; j <= j1; ++j) v.push_back({m.x0 + i * m.dx, m.y0 + j * m.dy, pit->bottom_z});
+      auto bot = [&](int j) { return b0 + (j - j0); };
+      for (int j = j0; j < j1; ++j) {
+        if (m.node(i, j) <= pit->bottom_z || m.node(i, j + 1) <= pit->bottom_z)
+          throw InputError("height map mesh: the pit's bottom is above the surface");
+        if (side == 0) { // at i0 the pit lies towards +x: normal +x
+          tris.push_back({id(i, j), bot(j), bot(j + 1)});
+          tris.push_back({id(i, j), bot(j + 1), id(i, j + 1)});
+        } else {
+          tris.push_back({id(i, j), bot(j + 1), bot(j)});
+          tris.push_back({id(i, j), id(i, j + 1), bot(j + 1)});
+        }
+      }
+    }
+  }
   return TriMesh(std::move(v), std::move(tris));
 }
 

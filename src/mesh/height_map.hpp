@@ -55,9 +55,17 @@ HeightMap read_height_map_csv(const std::filesystem::path& path, double unit = 1
 double rms_roughness(const HeightMap& map);
 double mean_height(const HeightMap& map);
 
+// A pit cut into the surface between node columns i0 < i1 (a dosing reservoir): its cells are
+// left out and vertical walls run from the surface's edge nodes down to `bottom_z`, facing into
+// the pit, sharing the edge nodes with the surface.
+struct HeightMapPit {
+  int i0 = 0, i1 = 0;
+  double bottom_z = 0.0;
+};
+
 // Two triangles per cell, normals +z; across y the surface continues periodically for
 // `y_margin` beyond both ends of the period, so a sphere near the periodic boundary sees the
-// surface on the other side of it.
-TriMesh height_map_mesh(const HeightMap& map, double y_margin);
+// surface on the other side of it. With `pit`, the pit's cells are cut out and its walls added.
+TriMesh height_map_mesh(const HeightMap& map, double y_margin, const HeightMapPit* pit = nullptr);
 
 } // namespace pstac::mesh

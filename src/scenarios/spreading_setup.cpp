@@ -3,6 +3,7 @@
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
 #include "io/collective_error.hpp"
+#include "mesh/generators.hpp"
 #include "mesh/generators_solids.hpp"
 #include "mesh/generators_spreader.hpp"
 #include "mesh/height_map.hpp"
@@ -108,6 +109,22 @@ void add_spreading_schema(config::Schema& schema) {
                             "heightmap: CSV rows x, y, z (regular grid, periodic across y)."),
       config::choice("substrate_unit", {"m", "mm", "um"}, "m",
                      "file, heightmap: length unit of the numbers."),
+      config::choice("supply", {"heap", "piston"}, "heap",
+                     "heap: the [insert.NAME] powder lies on the substrate in front of the "
+                     "spreader; piston: it fills a reservoir cut into the substrate between "
+                     "piston_x0 and piston_x1, whose floor rises by `dose` before the pass."),
+      real("piston_x0", Dim::Length, "0", "piston: reservoir extent along x, from.", -1e3, 1e3),
+      real("piston_x1", Dim::Length, "0", "piston: ... to (snapped to the substrate's nodes).",
+           -1e3, 1e3),
+      real("piston_depth", Dim::Length, "3mm",
+           "piston: depth of the reservoir's floor below substrate_z at the start.", 1e-6, 1.0),
+      real("dose", Dim::Length, "1mm",
+           "piston: rise of the floor before the pass. The spreader carries what rises above "
+           "its lowest line, dose - gap (the deck around the reservoir is the substrate, the "
+           "gap is measured from it).",
+           0.0, 1.0),
+      real("piston_start", Dim::Time, "0.05s", "piston: when the floor starts to rise.", 0.0, 1e6),
+      real("dose_time", Dim::Time, "20ms", "piston: how long the rise takes.", 1e-9, 1e6),
       config::required(real("sample_x0", Dim::Length, "", "Sampling region along x: from.")),
       config::required(real("sample_x1", Dim::Length, "", "... to.")),
       real("sample_y0", Dim::Length, "0", "Sampling region across y (both 0: the domain's)."),
@@ -128,12 +145,23 @@ double unit_of(const std::string& u) {
   return u == "mm" ? 1e-3 : (u == "um" ? 1e-6 : 1.0);
 }
 
-// The substrate as a height map (flat, rough, heightmap) or a mesh from an STL.
+// The dosing reservoir of supply = piston, once placed on the substrate's nodes.
+struct Reservoir {
+  bool on = false;
+  double x0 = 0.0, x1 = 0.0, floor_z = 0.0;
+};
+
+// The substrate as a height map (flat, rough, heightmap) or a mesh from an STL; with a piston
+// supply, the reservoir's pit is cut into the map (its edges snapped to node columns).
 mesh::TriMesh substrate_mesh(const config::Config& cfg, const Lane& lane, double margin,
-                             SpreadingSetup& out, bool root) {
+                             SpreadingSetup& out, Reservoir& res, bool root) {
   const std::string& kind = cfg.string(kS, "substrate");
   const double z0 = cfg.real(kS, "substrate_z");
   mesh::HeightMap map;
+  if (res.on && kind == "file")
+    throw InputError(cfg.where(kS, "supply") + ": supply = piston needs a generated or "
+                                               "height-map substrate (the reservoir is cut into "
+                                               "it), not substrate = file");
   if (kind == "file") {
     if (!cfg.has(kS, "substrate_file") || cfg.string(kS, "substrate_file").empty())
       throw InputError(cfg.where(kS, "substrate") + ": substrate = file needs substrate_file");
@@ -155,7 +183,7 @@ mesh::TriMesh substrate_mesh(const config::Config& cfg, const Lane& lane, double
           "{}: the height map repeats every {:.6g} m across y (ny dy) but the periodic domain "
           "is {:.6g} m wide; they must agree",
           cfg.where(kS, "heightmap_file"), map.period_y(), lane.width));
-  } else if (kind == "rough") {
+  } else if (kind == "rough" || res.on) { // a flat substrate with a pit needs nodes too
     mesh::RoughSurfaceSpec r;
     r.x0 = lane.x0;
     r.x1 = lane.x1;
@@ -163,7 +191,7 @@ mesh::TriMesh substrate_mesh(const config::Config& cfg, const Lane& lane, double
     r.y1 = lane.y1;
     r.spacing = cfg.real(kS, "substrate_spacing") > 0.0 ? cfg.real(kS, "substrate_spacing")
                                                         : 0.25 * cfg.real(kS, "correlation_length");
-    r.sq = cfg.real(kS, "sq");
+    r.sq = kind == "rough" ? cfg.real(kS, "sq") : 0.0;
     r.correlation_length = cfg.real(kS, "correlation_length");
     r.striation_wavelength = cfg.real(kS, "striation_wavelength");
     r.striation_fraction = cfg.real(kS, "striation_fraction");
@@ -179,7 +207,22 @@ mesh::TriMesh substrate_mesh(const config::Config& cfg, const Lane& lane, double
     map = mesh::flat_height_map(lane.x0, lane.x1, lane.y0, lane.y1, z0);
   }
   out.sq_measured = mesh::rms_roughness(map);
-  return mesh::height_map_mesh(map, margin);
+  if (!res.on) return mesh::height_map_mesh(map, margin);
+  mesh::HeightMapPit pit;
+  pit.i0 = static_cast<int>(std::lround((res.x0 - map.x0) / map.dx));
+  pit.i1 = static_cast<int>(std::lround((res.x1 - map.x0) / map.dx));
+  res.x0 = map.x0 + pit.i0 * map.dx;
+  res.x1 = map.x0 + pit.i1 * map.dx;
+  pit.bottom_z = res.floor_z - margin; // below the floor's start, which closes the pit
+  if (!(pit.i0 > 0 && pit.i1 > pit.i0 && pit.i1 < map.nx - 1))
+    throw InputError(cfg.where(kS, "piston_x0") + ": the reservoir (piston_x0..piston_x1) must "
+                                                  "lie inside the substrate, with substrate on "
+                                                  "both sides");
+  try {
+    return mesh::height_map_mesh(map, margin, &pit);
+  } catch (const InputError& e) {
+    throw InputError(cfg.where(kS, "piston_depth") + ": " + e.what());
+  }
 }
 
 void check_supply(const config::Config& cfg, const dem::Solver& solver, double lo_x, double hi_x,
@@ -241,7 +284,16 @@ void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup&
       mats.index(cfg.string(kS, "substrate_material"), cfg.where(kS, "substrate_material"));
   const int spr_mat =
       mats.index(cfg.string(kS, "spreader_material"), cfg.where(kS, "spreader_material"));
-  mesh::TriMesh sub = substrate_mesh(cfg, lane, lane.periodic_y ? margin : 0.0, out, rank == 0);
+  Reservoir res;
+  res.on = cfg.string(kS, "supply") == "piston";
+  res.x0 = cfg.real(kS, "piston_x0");
+  res.x1 = cfg.real(kS, "piston_x1");
+  res.floor_z = cfg.real(kS, "substrate_z") - cfg.real(kS, "piston_depth");
+  if (res.on && !(res.x1 > res.x0))
+    throw InputError(cfg.where(kS, "piston_x1") + ": supply = piston needs piston_x1 > "
+                                                  "piston_x0 (the reservoir)");
+  mesh::TriMesh sub =
+      substrate_mesh(cfg, lane, lane.periodic_y ? margin : 0.0, out, res, rank == 0);
   out.surface_z = cfg.string(kS, "substrate") == "file" ? 0.0 : cfg.real(kS, "substrate_z");
 
   // Sampling region and the substrate under the pass, probed once: holes are errors.
@@ -331,7 +383,18 @@ void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup&
   check_supply(cfg, solver, out.x_start - out.half_width, out.x_start + out.half_width, bottom, top,
                gap);
 
+  if (res.on && !(res.x0 > out.x_start + out.half_width && res.x1 < sx0))
+    throw InputError(fmt::format("{}: the reservoir (x {:.4g}..{:.4g} mm) must lie between the "
+                                 "spreader's start (its front at {:.4g} mm) and the sampling "
+                                 "region ({:.4g} mm)",
+                                 cfg.where(kS, "piston_x0"), res.x0 * 1e3, res.x1 * 1e3,
+                                 (out.x_start + out.half_width) * 1e3, sx0 * 1e3));
   out.start_time = cfg.real(kS, "start_time");
+  const double dose_end = cfg.real(kS, "piston_start") + cfg.real(kS, "dose_time");
+  if (res.on && dose_end > out.start_time + 1e-12)
+    throw InputError(fmt::format("{}: the dose ends at t = {:.4g} s (piston_start + "
+                                 "dose_time), after the pass starts",
+                                 cfg.where(kS, "start_time"), dose_end));
   out.pass_end = out.start_time + (out.x_end - out.x_start) / out.speed;
   // The thesis' ω > 0 turns anticlockwise seen from -y (x right, z up): about -y.
   auto program =
@@ -347,6 +410,20 @@ void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup&
   out.spreader = tool_body.get();
   solver.add_contributor(std::move(sub_body));
   solver.add_contributor(std::move(tool_body));
+  if (res.on) {
+    // The reservoir's floor: a plate between the pit's walls, rising by the dose.
+    mesh::PlateSpec plate;
+    const double y0 = lane.y0 - (lane.periodic_y ? margin : 0.0);
+    const double y1 = lane.y1 + (lane.periodic_y ? margin : 0.0);
+    plate.origin = {res.x0, y0, res.floor_z};
+    plate.u = {res.x1 - res.x0, 0.0, 0.0};
+    plate.v = {0.0, y1 - y0, 0.0};
+    const double t0 = cfg.real(kS, "piston_start"), dt = cfg.real(kS, "dose_time");
+    auto lift = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, 1.0}, plate.origin);
+    lift->append({t0, t0 + dt, cfg.real(kS, "dose") / dt, 0.0});
+    solver.add_contributor(std::make_unique<mesh::MeshBody>(
+        "piston", mesh::make_plate(plate), sub_mat, std::move(lift), mats, skin, comm));
+  }
 
   const double needed = out.pass_end + cfg.real(kS, "settle_after");
   const double given = cfg.real("simulation", "duration");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The spreading example (config/spreading-roller.ini) on 2 ranks writes its metrics, height
-# maps and plots; a shorter pass of the same set-up gives the same layer bit for bit on 1 and 3
+# maps and plots; the dosing-piston example delivers its dose; a shorter pass of the same set-up gives the same layer bit for bit on 1 and 3
 # ranks (the spreader's motion is prescribed, so nothing depends on a sum over ranks).
 # Usage: check_spreading.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -14,6 +14,9 @@ timeout 600 "$mpiexec" --oversubscribe -n 2 "$pstac" spreading-roller.ini \
   --set output.dir="$work/example" | tail -4
 short=(--set spreading.end_x=11mm --set spreading.sample_x0=8mm --set spreading.sample_x1=10mm
        --set insert.heap.count=600 --set spreading.start_time=0.05s --quiet)
+# The dosing piston: the reservoir's floor rises and the roller carries the dose onward.
+timeout 600 "$mpiexec" --oversubscribe -n 2 "$pstac" spreading-piston.ini --quiet \
+  --set spreading.end_x=15mm --set spreading.sample_x1=13mm --set output.dir="$work/piston"
 for n in 1 3; do
   timeout 600 "$mpiexec" --oversubscribe -n $n "$pstac" spreading-roller.ini "${short[@]}" \
     --set output.dir="$work/np$n"
@@ -38,6 +41,10 @@ check(250e-6 * 0.5 < L["thk_avg_m"] < 500e-6 + 3 * 46e-6, "example: thk between 
 check(abs(ex["substrate"]["sq_measured_m"] - 46e-6) < 1e-12, "example: substrate Sq = 46 um")
 for f in ("heightmap_before.csv", "heightmap_after.csv", "layer_particles.csv", "timeseries.csv"):
     check(os.path.getsize(f"{work}/example/{f}") > 0, f"example: {f} written")
+P = json.load(open(f"{work}/piston/summary.json"))["layer"]
+check(P["coverage"] > 0.5 and P["thk_avg_m"] > 125e-6,
+      f"piston: the dose reaches the sampling region (coverage {P['coverage']:.2f}, thk "
+      f"{P['thk_avg_m'] * 1e6:.0f} um)")
 a = json.load(open(f"{work}/np1/summary.json"))["layer"]
 b = json.load(open(f"{work}/np3/summary.json"))["layer"]
 check(a == b, f"1 and 3 ranks: the same layer bit for bit (thk {a['thk_avg_m']:.6g} m, "

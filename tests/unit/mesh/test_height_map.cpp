@@ -155,3 +155,38 @@ TEST_CASE("height map CSV: read on its grid; holes and strays are errors with fi
   CHECK_THROWS_WITH(mesh::read_height_map_csv(stray),
                     Catch::Contains("stray.csv:5") && Catch::Contains("off the regular grid"));
 }
+
+TEST_CASE("substrate mesh: a dosing pit is cut out, its walls face into it and share the rim",
+          "[mesh][substrate]") {
+  mesh::RoughSurfaceSpec s = strip(46e-6, 0.5e-3);
+  s.x1 = 10e-3;
+  s.y1 = 2e-3;
+  s.spacing = 0.25e-3;
+  const HeightMap m = mesh::rough_height_map(s);
+  mesh::HeightMapPit pit{8, 16, -3e-3}; // x = 2..4 mm
+  const TriMesh t = mesh::height_map_mesh(m, 0.0, &pit);
+  const TriMesh full = mesh::height_map_mesh(m, 0.0);
+  // The pit's 8 × 8 cells are gone and two walls of 8 rows of two triangles came in.
+  CHECK(t.num_triangles() == full.num_triangles() - 2 * 8 * m.ny + 2 * 2 * m.ny);
+  // Walls reuse the rim's surface nodes: only the bottom rows are new vertices.
+  CHECK(t.num_vertices() == full.num_vertices() + 2 * (m.ny + 1));
+  int wall0 = 0, wall1 = 0;
+  for (int k = 0; k < t.num_triangles(); ++k) {
+    const Vec3 n = t.face_normal(k);
+    if (n.x > 0.99) ++wall0; // at x = 2 mm, facing +x into the pit
+    if (n.x < -0.99) ++wall1;
+  }
+  CHECK(wall0 == 2 * m.ny);
+  CHECK(wall1 == 2 * m.ny);
+  // Every rim edge joins a surface cell and a wall: no open edge along the rim.
+  const dem::ProfileGrid g = dem::ProfileGrid::covering(0.0, 10e-3, 0.0, 2e-3, 0.1e-3);
+  const std::vector<double> h = mesh::surface_heights(t, g);
+  for (int i = 0; i < g.nx; ++i) {
+    const bool inside = g.x(i) > 2e-3 && g.x(i) < 4e-3;
+    CHECK(std::isnan(h[i]) == inside);
+  }
+  mesh::HeightMapPit deep{8, 16, 1.0}; // a bottom above the surface
+  CHECK_THROWS_AS(mesh::height_map_mesh(m, 0.0, &deep), InputError);
+  mesh::HeightMapPit edge{0, 4, -3e-3}; // no surface on one side
+  CHECK_THROWS_AS(mesh::height_map_mesh(m, 0.0, &edge), InputError);
+}
