@@ -35,6 +35,15 @@ KeySpec sieve_file_key() {
 
 } // namespace
 
+void make_duration_optional(config::Schema& schema, const std::string& help) {
+  for (auto& k : schema.section("simulation").keys)
+    if (k.name == "duration") {
+      k.required = false;
+      k.default_value = "0";
+      k.help = help;
+    }
+}
+
 void add_dem_schema(config::Schema& schema) {
   auto& sim = schema.section("simulation");
   sim.help = "Time integration and neighbour search.";
@@ -409,15 +418,7 @@ DemSetup build_dem_here(const config::Config& cfg, MPI_Comm comm,
 DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
                    const std::vector<std::string>& body_materials) {
   DemSetup out;
-  std::string error;
-  try {
-    out = build_dem_here(cfg, comm, body_materials);
-  } catch (const CollectiveInputError&) {
-    throw;
-  } catch (const InputError& e) {
-    error = e.what();
-  }
-  io::throw_input_if_any_failed(error, comm);
+  io::agree_on_input(comm, [&] { out = build_dem_here(cfg, comm, body_materials); });
   return out;
 }
 

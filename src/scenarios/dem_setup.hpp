@@ -14,6 +14,9 @@ namespace pstac::scenarios {
 // Adds [simulation], [domain], [material.*], [contact.*.*], [wall.*], [insert.*] and
 // [output] to a schema.
 void add_dem_schema(config::Schema& schema);
+// For scenarios whose phases set the run length: [simulation] duration becomes optional
+// (default 0) with the scenario's own `help`.
+void make_duration_optional(config::Schema& schema, const std::string& help);
 
 struct DemSetup {
   std::unique_ptr<dem::Solver> solver;

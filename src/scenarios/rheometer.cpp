@@ -38,13 +38,8 @@ config::Schema make_schema() {
   s.help = "Virtual FT4 rheometer: downward test; blade force, torque and flow energy.";
   add_dem_schema(s);
   // The phases set the run length (fill + settle, approach, conditioning, test).
-  for (auto& key : s.section("simulation").keys)
-    if (key.name == "duration") {
-      key.required = false;
-      key.default_value = "0";
-      key.help = "Not used by the rheometer: [rheometer] settle_time and the blade programme "
-                 "set the run length.";
-    }
+  make_duration_optional(s, "Not used by the rheometer: [rheometer] settle_time and the blade "
+                            "programme set the run length.");
   auto& r = s.section("rheometer");
   r.help = "Vessel, blade and the test programme (thesis §6.3.3); [simulation] duration is "
            "not used: the phases set the run length.";

@@ -35,13 +35,9 @@ config::KeySpec real(std::string name, Dim dim, std::string def, std::string hel
 
 void add_spreading_schema(config::Schema& schema) {
   // The pass sets the duration: [simulation] duration becomes an optional upper bound.
-  for (auto& k : schema.section("simulation").keys)
-    if (k.name == "duration") {
-      k.required = false;
-      k.default_value = "0";
-      k.help = "spreading: 0 (default) runs to the end of the pass plus settle_after; a longer "
-               "value runs on after that, a shorter one is an error.";
-    }
+  make_duration_optional(schema, "spreading: 0 (default) runs to the end of the pass plus "
+                                 "settle_after; a longer value runs on after that, a shorter one "
+                                 "is an error.");
   auto& s = schema.section(kS);
   s.required = true;
   s.help = "One pass of a roller or blade over a substrate, and the spread layer's metrics "
@@ -442,15 +438,7 @@ SpreadingSetup build_spreading(const config::Config& cfg, MPI_Comm comm) {
   SpreadingSetup out;
   out.dem = build_dem(cfg, comm,
                       {cfg.string(kS, "spreader_material"), cfg.string(kS, "substrate_material")});
-  std::string error;
-  try {
-    build_bodies_here(cfg, comm, out);
-  } catch (const CollectiveInputError&) {
-    throw;
-  } catch (const InputError& e) {
-    error = e.what();
-  }
-  io::throw_input_if_any_failed(error, comm);
+  io::agree_on_input(comm, [&] { build_bodies_here(cfg, comm, out); });
   return out;
 }
 
