@@ -9,7 +9,8 @@ that, and is UNRESOLVED in between. A check prints PASS only when pstac agrees w
 thesis; a disagreement is reported with the numbers, not tuned away.
 
   heap       (ch. 7, fig. 7.9 discussion) the clockwise roller (omega < 0, thesis sign) leaves
-             the smallest heap in front of it: heap(-10 rad/s) < heap(0) and < heap(+10).
+             the smallest heap in front of it: heap(-20 rad/s) < heap(0) and < heap(+20)
+             (table 7.3's extremes; at -20 rad/s the 10 mm roller rolls on the layer).
   roughness  (ch. 7) rougher substrates take up more powder: less heap is left after a pass
              over Sq = 99 um than over a flat substrate (omega = 0).
   psd        (ch. 8, figs. 8.12, 8.13; Sq = 79 um, U = 100 mm/s) with the size distribution Ms
@@ -129,11 +130,11 @@ def main():
     mg = 1e6  # kg -> mg
     checks = args.checks.split(",")
     if "heap" in checks:
-        rows = farm(args, "heap", mono, {"omega": ("spreading.omega", ["-10", "0", "10"]),
+        rows = farm(args, "heap", mono, {"omega": ("spreading.omega", ["-20", "0", "20"]),
                                          "seed": ("simulation.seed", seeds)})
-        h = {w: stats(rows, "heap_mass", omega=w) for w in (-10.0, 0.0, 10.0)}
+        h = {w: stats(rows, "heap_mass", omega=w) for w in (-20.0, 0.0, 20.0)}
         ok &= report(results, "heap", "the clockwise roller leaves the smallest heap",
-                     [less(h[-10.0], h[0.0]), less(h[-10.0], h[10.0])],
+                     [less(h[-20.0], h[0.0]), less(h[-20.0], h[20.0])],
                      [f"heap left at omega {w:+.0f} rad/s: {fmt(h[w], mg, 'mg')}" for w in h] +
                      [f"layer mass Ms at omega {w:+.0f} rad/s: "
                       f"{fmt(stats(rows, 'layer_mass', omega=w), mg, 'mg')}" for w in h])
