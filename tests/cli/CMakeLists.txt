@@ -36,8 +36,11 @@ if(TARGET pstac)
   pstac_script_test("cli/farm_slurm" check_farm_slurm.sh farm_slurm mpi 600 RUN_SERIAL TRUE)
   # The rest check: a pile with a tangential spring ends at rest, a pure-slider pile creeps.
   pstac_script_test("cli/pile_rest_check" check_pile_rest.sh pile_rest unit 400)
-  # The spreading example, its outputs and plots; 1 and 3 ranks agree bit for bit.
-  pstac_script_test("cli/spreading" check_spreading.sh spreading mpi 900)
+  # The spreading examples (roller and piston), outputs and plots; 1 and 2 ranks agree bit for
+  # bit. About 80, 60 and 90 s idle; the work folder's name picks the part.
+  foreach(part example piston ranks)
+    pstac_script_test("cli/spreading_${part}" check_spreading.sh spreading_${part} mpi 1200)
+  endforeach()
   # Moving meshes on 1, 2 and 4 ranks: the same particles and mesh force history.
   pstac_script_test("cli/mesh_rank_independence" check_mesh_rank_independence.sh mesh_ranks mpi 600)
   # A force-controlled piston on 1 and 2 ranks: statistics agree (trajectories need not).
