@@ -251,6 +251,117 @@ std::string first_hole(const dem::ProfileGrid& g, const std::vector<double>& h) 
 }
 
 // The substrate, the spreader and the checks, on one rank; the same on every rank.
+// The sampling region's profilometer points and the substrate under them, probed once: holes
+// are errors.
+void sampling_region(const config::Config& cfg, const Lane& lane, const mesh::TriMesh& sub,
+                     double dmin, SpreadingSetup& out) {
+  double sy0 = cfg.real(kS, "sample_y0"), sy1 = cfg.real(kS, "sample_y1");
+  if (sy0 == 0.0 && sy1 == 0.0) {
+    sy0 = lane.y0;
+    sy1 = lane.y1;
+  }
+  const double sx0 = cfg.real(kS, "sample_x0"), sx1 = cfg.real(kS, "sample_x1");
+  if (!(sx1 > sx0) || !(sy1 > sy0))
+    throw InputError(cfg.where(kS, "sample_x1") + ": the sampling region needs sample_x1 > "
+                                                  "sample_x0 and sample_y1 > sample_y0");
+  const Vec3 slo = sub.lo(), shi = sub.hi();
+  if (sx0 < slo.x - 1e-12 || sx1 > shi.x + 1e-12 || sy0 < std::max(slo.y, lane.y0) - 1e-12 ||
+      sy1 > std::min(shi.y, lane.y1) + 1e-12)
+    throw InputError(fmt::format(
+        "{}: the sampling region x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} mm is not on the "
+        "substrate (x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} mm inside the domain)",
+        cfg.where(kS, "sample_x0"), sx0 * 1e3, sx1 * 1e3, sy0 * 1e3, sy1 * 1e3, slo.x * 1e3,
+        shi.x * 1e3, std::max(slo.y, lane.y0) * 1e3, std::min(shi.y, lane.y1) * 1e3));
+  const double spacing =
+      cfg.real(kS, "profile_spacing") > 0.0 ? cfg.real(kS, "profile_spacing") : 0.1 * dmin;
+  const double period = lane.periodic_y ? lane.width : 0.0;
+  out.grid = dem::ProfileGrid::covering(sx0, sx1, sy0, sy1, spacing, period);
+  out.base = mesh::surface_heights(sub, out.grid);
+  if (const std::string hole = first_hole(out.grid, out.base); !hole.empty())
+    throw InputError(cfg.where(kS, "substrate") +
+                     ": the substrate has a hole under the "
+                     "sampling region (no surface at " +
+                     hole + ")");
+}
+
+// The spreader's mesh at its start (roller or blade), the pass's extent and speed in `out`.
+struct Tool {
+  mesh::TriMesh mesh;
+  Vec3 origin; // the axis (roller) or the bottom line's middle (blade)
+  double bottom = 0.0, top = 0.0;
+};
+Tool spreader_at_start(const config::Config& cfg, const Lane& lane, double margin, double dmax,
+                       SpreadingSetup& out) {
+  out.speed = cfg.real(kS, "speed");
+  out.omega = cfg.real(kS, "omega");
+  out.x_start = cfg.real(kS, "start_x");
+  out.x_end = cfg.real(kS, "end_x");
+  if (!(out.x_end > out.x_start))
+    throw InputError(cfg.where(kS, "end_x") + ": the pass runs along +x: end_x must be larger "
+                                              "than start_x");
+  const double gap = cfg.real(kS, "gap");
+  const double length = cfg.real(kS, "spreader_length") > 0.0 ? cfg.real(kS, "spreader_length")
+                                                              : lane.width + 2 * margin;
+  const double yc = 0.5 * (lane.y0 + lane.y1), bottom = out.surface_z + gap;
+  Tool tool;
+  tool.bottom = bottom;
+  if (cfg.string(kS, "spreader") == "roller") {
+    mesh::RollerSpec r;
+    r.diameter = cfg.real(kS, "roller_diameter");
+    r.length = length;
+    r.center = {out.x_start, yc, bottom + 0.5 * r.diameter};
+    // Facets about one particle diameter long: the facets' sagitta d² / (4 D) stays below 1 %
+    // of d for any roller wider than 25 d.
+    r.n_theta = std::max(48, static_cast<int>(std::ceil(M_PI * r.diameter / dmax)));
+    // One cell along the axis: a facet is exact along its length, and long facets keep each
+    // particle's candidate list to the few strips beside it (the GPU tests every triangle).
+    r.n_length = 1;
+    tool.mesh = mesh::make_roller(r);
+    tool.origin = r.center;
+    out.half_width = 0.5 * r.diameter;
+    tool.top = bottom + r.diameter;
+  } else {
+    if (out.omega != 0.0)
+      throw InputError(cfg.where(kS, "omega") + ": a blade does not spin; omega must be 0");
+    mesh::BladeSpec b;
+    b.bottom_center = {out.x_start, yc, bottom};
+    b.thickness = cfg.real(kS, "blade_thickness");
+    b.height = cfg.real(kS, "blade_height");
+    b.length = length;
+    const std::string& e = cfg.string(kS, "blade_edge");
+    b.edge = e == "round" ? mesh::BladeEdge::Round
+                          : (e == "chamfer" ? mesh::BladeEdge::Chamfer : mesh::BladeEdge::Flat);
+    b.chamfer_angle = cfg.real(kS, "chamfer_angle");
+    try {
+      tool.mesh = mesh::make_blade(b);
+    } catch (const InputError& err) {
+      throw InputError(cfg.where(kS, "blade_edge") + ": " + err.what());
+    }
+    tool.origin = b.bottom_center;
+    out.half_width = 0.5 * b.thickness;
+    tool.top = bottom + b.height;
+  }
+  return tool;
+}
+
+// The reservoir's floor: a plate between the pit's walls, rising by the dose.
+void add_piston(const config::Config& cfg, const Lane& lane, double margin, const Reservoir& res,
+                int material, dem::Solver& solver, MPI_Comm comm) {
+  const auto& mats = solver.materials();
+  const double skin = solver.settings().skin;
+  mesh::PlateSpec plate;
+  const double y0 = lane.y0 - (lane.periodic_y ? margin : 0.0);
+  const double y1 = lane.y1 + (lane.periodic_y ? margin : 0.0);
+  plate.origin = {res.x0, y0, res.floor_z};
+  plate.u = {res.x1 - res.x0, 0.0, 0.0};
+  plate.v = {0.0, y1 - y0, 0.0};
+  const double t0 = cfg.real(kS, "piston_start"), dt = cfg.real(kS, "dose_time");
+  auto lift = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, 1.0}, plate.origin);
+  lift->append({t0, t0 + dt, cfg.real(kS, "dose") / dt, 0.0});
+  solver.add_contributor(std::make_unique<mesh::MeshBody>(
+      "piston", mesh::make_plate(plate), material, std::move(lift), mats, skin, comm));
+}
+
 void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup& out) {
   dem::Solver& solver = *out.dem.solver;
   int rank = 0;
@@ -292,92 +403,15 @@ void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup&
       substrate_mesh(cfg, lane, lane.periodic_y ? margin : 0.0, out, res, rank == 0);
   out.surface_z = cfg.string(kS, "substrate") == "file" ? 0.0 : cfg.real(kS, "substrate_z");
 
-  // Sampling region and the substrate under the pass, probed once: holes are errors.
-  double sy0 = cfg.real(kS, "sample_y0"), sy1 = cfg.real(kS, "sample_y1");
-  if (sy0 == 0.0 && sy1 == 0.0) {
-    sy0 = lane.y0;
-    sy1 = lane.y1;
-  }
-  const double sx0 = cfg.real(kS, "sample_x0"), sx1 = cfg.real(kS, "sample_x1");
-  if (!(sx1 > sx0) || !(sy1 > sy0))
-    throw InputError(cfg.where(kS, "sample_x1") + ": the sampling region needs sample_x1 > "
-                                                  "sample_x0 and sample_y1 > sample_y0");
-  const Vec3 slo = sub.lo(), shi = sub.hi();
-  if (sx0 < slo.x - 1e-12 || sx1 > shi.x + 1e-12 || sy0 < std::max(slo.y, lane.y0) - 1e-12 ||
-      sy1 > std::min(shi.y, lane.y1) + 1e-12)
-    throw InputError(fmt::format(
-        "{}: the sampling region x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} mm is not on the "
-        "substrate (x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} mm inside the domain)",
-        cfg.where(kS, "sample_x0"), sx0 * 1e3, sx1 * 1e3, sy0 * 1e3, sy1 * 1e3, slo.x * 1e3,
-        shi.x * 1e3, std::max(slo.y, lane.y0) * 1e3, std::min(shi.y, lane.y1) * 1e3));
-  const double spacing =
-      cfg.real(kS, "profile_spacing") > 0.0 ? cfg.real(kS, "profile_spacing") : 0.1 * dmin;
-  const double period = lane.periodic_y ? lane.width : 0.0;
-  out.grid = dem::ProfileGrid::covering(sx0, sx1, sy0, sy1, spacing, period);
-  out.base = mesh::surface_heights(sub, out.grid);
-  if (const std::string hole = first_hole(out.grid, out.base); !hole.empty())
-    throw InputError(cfg.where(kS, "substrate") +
-                     ": the substrate has a hole under the "
-                     "sampling region (no surface at " +
-                     hole + ")");
-
-  // The spreader at its start, on its pass programme.
-  out.speed = cfg.real(kS, "speed");
-  out.omega = cfg.real(kS, "omega");
-  out.x_start = cfg.real(kS, "start_x");
-  out.x_end = cfg.real(kS, "end_x");
-  if (!(out.x_end > out.x_start))
-    throw InputError(cfg.where(kS, "end_x") + ": the pass runs along +x: end_x must be larger "
-                                              "than start_x");
-  const double gap = cfg.real(kS, "gap");
-  const double length = cfg.real(kS, "spreader_length") > 0.0 ? cfg.real(kS, "spreader_length")
-                                                              : lane.width + 2 * margin;
-  const double yc = 0.5 * (lane.y0 + lane.y1), bottom = out.surface_z + gap;
-  mesh::TriMesh tool;
-  Vec3 origin;
-  double top = 0.0;
-  if (cfg.string(kS, "spreader") == "roller") {
-    mesh::RollerSpec r;
-    r.diameter = cfg.real(kS, "roller_diameter");
-    r.length = length;
-    r.center = {out.x_start, yc, bottom + 0.5 * r.diameter};
-    // Facets about one particle diameter long: the facets' sagitta d² / (4 D) stays below 1 %
-    // of d for any roller wider than 25 d.
-    r.n_theta = std::max(48, static_cast<int>(std::ceil(M_PI * r.diameter / dmax)));
-    // One cell along the axis: a facet is exact along its length, and long facets keep each
-    // particle's candidate list to the few strips beside it (the GPU tests every triangle).
-    r.n_length = 1;
-    tool = mesh::make_roller(r);
-    origin = r.center;
-    out.half_width = 0.5 * r.diameter;
-    top = bottom + r.diameter;
-  } else {
-    if (out.omega != 0.0)
-      throw InputError(cfg.where(kS, "omega") + ": a blade does not spin; omega must be 0");
-    mesh::BladeSpec b;
-    b.bottom_center = {out.x_start, yc, bottom};
-    b.thickness = cfg.real(kS, "blade_thickness");
-    b.height = cfg.real(kS, "blade_height");
-    b.length = length;
-    const std::string& e = cfg.string(kS, "blade_edge");
-    b.edge = e == "round" ? mesh::BladeEdge::Round
-                          : (e == "chamfer" ? mesh::BladeEdge::Chamfer : mesh::BladeEdge::Flat);
-    b.chamfer_angle = cfg.real(kS, "chamfer_angle");
-    try {
-      tool = mesh::make_blade(b);
-    } catch (const InputError& err) {
-      throw InputError(cfg.where(kS, "blade_edge") + ": " + err.what());
-    }
-    origin = b.bottom_center;
-    out.half_width = 0.5 * b.thickness;
-    top = bottom + b.height;
-  }
+  sampling_region(cfg, lane, sub, dmin, out);
+  Tool tool = spreader_at_start(cfg, lane, margin, dmax, out);
+  const double sx0 = out.grid.x0, sx1 = out.grid.x0 + out.grid.nx * out.grid.dx;
   if (out.x_end + out.half_width < sx1)
     throw InputError(fmt::format("{}: the pass ends at x = {:.4g} mm, before the far end of the "
                                  "sampling region ({:.4g} mm): the heap would be measured",
                                  cfg.where(kS, "end_x"), out.x_end * 1e3, sx1 * 1e3));
-  check_supply(cfg, solver, out.x_start - out.half_width, out.x_start + out.half_width, bottom, top,
-               gap);
+  check_supply(cfg, solver, out.x_start - out.half_width, out.x_start + out.half_width, tool.bottom,
+               tool.top, cfg.real(kS, "gap"));
 
   if (res.on && !(res.x0 > out.x_start + out.half_width && res.x1 < sx0))
     throw InputError(fmt::format("{}: the reservoir (x {:.4g}..{:.4g} mm) must lie between the "
@@ -394,33 +428,19 @@ void build_bodies_here(const config::Config& cfg, MPI_Comm comm, SpreadingSetup&
   out.pass_end = out.start_time + (out.x_end - out.x_start) / out.speed;
   // The thesis' ω > 0 turns anticlockwise seen from -y (x right, z up): about -y.
   auto program =
-      std::make_unique<mesh::ProgramMotion>(Vec3{0.0, -1.0, 0.0}, origin, Vec3{1.0, 0.0, 0.0});
+      std::make_unique<mesh::ProgramMotion>(Vec3{0.0, -1.0, 0.0}, tool.origin, Vec3{1.0, 0.0, 0.0});
   program->append({out.start_time, out.pass_end, out.speed, out.omega});
   const double skin = solver.settings().skin;
   auto sub_body = std::make_unique<mesh::MeshBody>(
       "substrate", std::move(sub), sub_mat,
       std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()), mats, skin, comm);
-  auto tool_body = std::make_unique<mesh::MeshBody>("spreader", std::move(tool), spr_mat,
+  auto tool_body = std::make_unique<mesh::MeshBody>("spreader", std::move(tool.mesh), spr_mat,
                                                     std::move(program), mats, skin, comm);
   out.substrate = sub_body.get();
   out.spreader = tool_body.get();
   solver.add_contributor(std::move(sub_body));
   solver.add_contributor(std::move(tool_body));
-  if (res.on) {
-    // The reservoir's floor: a plate between the pit's walls, rising by the dose.
-    mesh::PlateSpec plate;
-    const double y0 = lane.y0 - (lane.periodic_y ? margin : 0.0);
-    const double y1 = lane.y1 + (lane.periodic_y ? margin : 0.0);
-    plate.origin = {res.x0, y0, res.floor_z};
-    plate.u = {res.x1 - res.x0, 0.0, 0.0};
-    plate.v = {0.0, y1 - y0, 0.0};
-    const double t0 = cfg.real(kS, "piston_start"), dt = cfg.real(kS, "dose_time");
-    auto lift = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, 1.0}, plate.origin);
-    lift->append({t0, t0 + dt, cfg.real(kS, "dose") / dt, 0.0});
-    solver.add_contributor(std::make_unique<mesh::MeshBody>(
-        "piston", mesh::make_plate(plate), sub_mat, std::move(lift), mats, skin, comm));
-  }
-
+  if (res.on) add_piston(cfg, lane, margin, res, sub_mat, solver, comm);
   const double needed = out.pass_end + cfg.real(kS, "settle_after");
   const double given = cfg.real("simulation", "duration");
   if (given > 0.0 && given < needed - 1e-12)
