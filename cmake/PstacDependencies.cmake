@@ -16,6 +16,16 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 
+# LBFGS++ (header-only; Debian's liblbfgspp-dev): L-BFGS for the surrogate network and the
+# Gaussian process' hyper-parameters. The GPU machine's copy is unpacked into .deps/root.
+find_path(LBFGSPP_INCLUDE_DIR LBFGS.h HINTS ${PROJECT_SOURCE_DIR}/.deps/root/usr/include)
+if(NOT LBFGSPP_INCLUDE_DIR)
+  message(FATAL_ERROR "pstac: LBFGS++ (LBFGS.h) not found: install Debian's liblbfgspp-dev "
+                      "(scripts/setup does)")
+endif()
+add_library(pstac_lbfgspp INTERFACE)
+target_include_directories(pstac_lbfgspp SYSTEM INTERFACE ${LBFGSPP_INCLUDE_DIR})
+
 set(PSTAC_HAVE_METIS OFF)
 if(PSTAC_ENABLE_METIS)
   find_path(METIS_INCLUDE_DIR metis.h)

@@ -16,4 +16,6 @@ fi
 if [[ ! -f /usr/include/boost/version.hpp && -d .deps/boost/include ]]; then
   export CXXFLAGS="${CXXFLAGS:+$CXXFLAGS }-isystem $PWD/.deps/boost/include"
 fi
+# LBFGS++ (header-only): Debian's liblbfgspp-dev, carried in .deps/debs like inih and
+# unpacked with it; CMake finds it in .deps/root/usr/include.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

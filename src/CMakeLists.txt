@@ -51,6 +51,6 @@ endif()
 # Studies run scenarios in-process; the application adds them to the scenario registry
 # (studies::register_studies), so the dependency points one way.
 # Eigen (least squares) and Boost.Math (chi-square, normal quantiles; header-only) for the
-# diagnosis study.
+# diagnosis study; LBFGS++ for the surrogates.
 pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_scenarios
-  Eigen3::Eigen)
+  Eigen3::Eigen pstac_lbfgspp)

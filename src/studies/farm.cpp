@@ -14,6 +14,7 @@
 #include "io/summary_json.hpp"
 #include "studies/binding.hpp"
 #include "studies/design.hpp"
+#include "studies/results_table.hpp"
 #include "studies/run_farm.hpp"
 
 #include <chrono>
@@ -61,9 +62,13 @@ config::Schema make_schema() {
   auto& d = s.section("design");
   d.help = "How the factors' levels or ranges become design points.";
   d.keys = {
-      config::choice("type", {"full_factorial", "lhs", "sobol"}, "full_factorial",
+      config::choice("type", {"full_factorial", "lhs", "sobol", "table"}, "full_factorial",
                      "full_factorial: every combination of the levels; lhs: Latin hypercube "
-                     "over the ranges; sobol: Sobol sequence over the ranges."),
+                     "over the ranges; sobol: Sobol sequence over the ranges; table: the rows "
+                     "of a CSV (e.g. the proposed.csv of scenario predict)."),
+      config::key("table", Type::Path, Dim::None, "",
+                  "type = table: a CSV with a column per factor, named as the factor (SI, an "
+                  "optional unit in brackets in the header), one point per row."),
       config::key("points", Type::Integer, Dim::None, "0",
                   "Points of an lhs or sobol design (not used by full_factorial).", 0, 1e7),
       config::key("seed", Type::Integer, Dim::None, "1", "Seed of the Latin hypercube.", 0, 1e18),
@@ -107,7 +112,7 @@ double parse_si(const std::string& text, Dim dim, const std::string& at) {
 }
 
 DesignFactor read_factor(const config::Config& cfg, const std::string& name,
-                         const std::string& scenario, DesignType type, Dim& dim) {
+                         const std::string& scenario, DesignType type, bool from_table, Dim& dim) {
   const std::string sec = "factor." + name;
   DesignFactor f;
   f.name = name;
@@ -130,8 +135,9 @@ DesignFactor read_factor(const config::Config& cfg, const std::string& name,
   }
   if (!numeric)
     throw InputError(cfg.where(sec, "key") + ": '" + f.key +
-                     "' is not a number; an lhs or sobol design needs numeric factors (a "
+                     "' is not a number; an lhs, sobol or table design needs numeric factors (a "
                      "full_factorial one takes levels of any kind)");
+  if (from_table) return f; // the values come from the table's column of this name
   const std::vector<std::string> r = split_list(cfg.string(sec, "range"));
   if (r.size() != 2)
     throw InputError(cfg.where(sec, "range") + ": expected 'LO, HI' for an lhs or sobol design");
@@ -141,6 +147,34 @@ DesignFactor read_factor(const config::Config& cfg, const std::string& name,
   if (f.log && !(f.lo > 0.0))
     throw InputError(cfg.where(sec, "scale") + ": a log scale needs a positive range");
   return f;
+}
+
+std::string unit_suffix(Dim dim);
+
+// [design] type = table: one point per row of the table, the factors' columns by name; a unit
+// in a header must be the factor key's SI unit.
+std::vector<DesignPoint> table_points(const std::string& path,
+                                      const std::vector<DesignFactor>& factors,
+                                      const std::vector<Dim>& dims) {
+  std::vector<std::string> names;
+  for (const DesignFactor& f : factors) names.push_back(f.name);
+  const TableColumns cols = read_results_columns(path, names);
+  for (std::size_t k = 0; k < factors.size(); ++k)
+    if (!cols.units[k].empty() && " [" + cols.units[k] + "]" != unit_suffix(dims[k]))
+      throw InputError(fmt::format(
+          "{}: column '{}' is in [{}]; the factor's key takes{}", path, names[k], cols.units[k],
+          unit_suffix(dims[k]).empty() ? " a plain number" : unit_suffix(dims[k])));
+  std::vector<DesignPoint> out;
+  for (Eigen::Index r = 0; r < cols.values.rows(); ++r) {
+    DesignPoint p;
+    for (std::size_t k = 0; k < factors.size(); ++k) {
+      const double v = cols.values(r, static_cast<Eigen::Index>(k));
+      p.si.push_back(factors[k].integer ? std::round(v) : v);
+      p.text.push_back(factors[k].integer ? fmt::format("{:.0f}", v) : fmt::format("{:.17g}", v));
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
 }
 
 std::vector<std::string> overrides_of(const Design& d, std::size_t p) {
@@ -162,21 +196,26 @@ Design read_design(const config::Config& cfg, MPI_Comm comm) {
     throw InputError(cfg.where("farm", "base") + ": scenario '" + d.scenario +
                      "' has no outputs a farm can tabulate (pile, rheometer and impact have)");
   const std::string t = cfg.string("design", "type");
+  const bool from_table = t == "table";
   const DesignType type = t == "lhs"     ? DesignType::LatinHypercube
                           : t == "sobol" ? DesignType::Sobol
+                          : from_table   ? DesignType::LatinHypercube // numeric factors, no levels
                                          : DesignType::FullFactorial;
   const long points = static_cast<long>(cfg.integer("design", "points"));
-  if (type != DesignType::FullFactorial && points < 1)
+  if (from_table && cfg.string("design", "table").empty())
+    throw InputError(cfg.where("design", "type") + ": a table design needs [design] table");
+  if (!from_table && type != DesignType::FullFactorial && points < 1)
     throw InputError(cfg.where("design", "points") + ": an " + t + " design needs points >= 1");
   const std::vector<std::string> names = cfg.instances("factor");
   if (names.empty()) throw InputError(cfg.source_file() + ": a farm needs [factor.NAME] sections");
   for (const std::string& n : names) {
     Dim dim = Dim::None;
-    d.factors.push_back(read_factor(cfg, n, d.scenario, type, dim));
+    d.factors.push_back(read_factor(cfg, n, d.scenario, type, from_table, dim));
     d.dims.push_back(dim);
   }
-  d.points = expand_design(type, d.factors, points,
-                           static_cast<std::uint64_t>(cfg.integer("design", "seed")));
+  d.points = from_table ? table_points(cfg.string("design", "table"), d.factors, d.dims)
+                        : expand_design(type, d.factors, points,
+                                        static_cast<std::uint64_t>(cfg.integer("design", "seed")));
   for (const auto& o : d.info->outputs) d.outputs.push_back(o.name);
   if (const std::string want = cfg.string("farm", "outputs"); !want.empty()) {
     d.outputs = split_list(want);

@@ -5,6 +5,7 @@
 #include "studies/diagnosis.hpp"
 #include "studies/farm.hpp"
 #include "studies/fill_height.hpp"
+#include "studies/predict.hpp"
 #include "studies/synthesize.hpp"
 #include "studies/train.hpp"
 

@@ -116,4 +116,15 @@ TableColumns read_results_columns(const std::string& path,
   return t;
 }
 
+void append_rows(TableColumns& to, const TableColumns& more, const std::string& path) {
+  for (std::size_t c = 0; c < to.names.size(); ++c)
+    if (more.units[c] != to.units[c])
+      throw InputError(fmt::format("{}: column '{}' is in [{}], the first table's in [{}]", path,
+                                   to.names[c], more.units[c], to.units[c]));
+  Eigen::MatrixXd v(to.values.rows() + more.values.rows(), to.values.cols());
+  v << to.values, more.values;
+  to.values = v;
+  to.lines.insert(to.lines.end(), more.lines.begin(), more.lines.end());
+}
+
 } // namespace pstac::studies

@@ -19,4 +19,8 @@ struct TableColumns {
 // output the run did not give), or a table without kept rows.
 TableColumns read_results_columns(const std::string& path, const std::vector<std::string>& columns);
 
+// Appends the rows of `more` (the same columns, read from `path`) to `to`; throws InputError
+// naming `path` where a column's unit differs.
+void append_rows(TableColumns& to, const TableColumns& more, const std::string& path);
+
 } // namespace pstac::studies

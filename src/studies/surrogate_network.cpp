@@ -1,5 +1,6 @@
 #include "studies/surrogate_network.hpp"
 
+#include <LBFGS.h>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -121,12 +122,12 @@ TrainReport train_network(SigmoidNetwork& net, const Eigen::MatrixXd& x, const E
   auto first_row = [&](Eigen::Index b) { return b * rows / blocks; };
   // Per block: the gradient sums and the squared error, one column each.
   Eigen::MatrixXd sums(np + 1, blocks);
-  Eigen::VectorXd m = Eigen::VectorXd::Zero(np), v = m, grad(np), g(np);
-  const double beta1 = 0.9, beta2 = 0.999, eps = 1e-8;
+  Eigen::VectorXd g(np);
   TrainReport r;
-  double last = INFINITY;
-  for (long epoch = 1; epoch <= s.epochs; ++epoch) {
-    net.set_parameters(p);
+  // The loss (mean squared error / 2 plus the penalty) and its gradient at q: one full-batch
+  // pass, the same bits on every rank and rank count.
+  auto loss_and_gradient = [&](const Eigen::VectorXd& q, Eigen::VectorXd& grad) {
+    net.set_parameters(q);
     sums.setZero();
     for (Eigen::Index b = rank; b < blocks; b += size) {
       const Eigen::Index r0 = first_row(b), nr = first_row(b + 1) - r0;
@@ -140,21 +141,56 @@ TrainReport train_network(SigmoidNetwork& net, const Eigen::MatrixXd& x, const E
                     comm);
     Eigen::VectorXd total = Eigen::VectorXd::Zero(np + 1);
     for (Eigen::Index b = 0; b < blocks; ++b) total += sums.col(b); // block order, every rank
-    grad = total.head(np) / n + (s.l2 / n) * mask.cwiseProduct(p);
-    const double loss = total(np) / n + 0.5 * (s.l2 / n) * mask.cwiseProduct(p).squaredNorm();
-    if (s.optimizer == "gd") {
-      p -= s.learning_rate * grad;
-    } else {
-      m = beta1 * m + (1.0 - beta1) * grad;
-      v = beta2 * v + (1.0 - beta2) * grad.cwiseProduct(grad);
-      const double c1 = 1.0 - std::pow(beta1, static_cast<double>(epoch));
-      const double c2 = 1.0 - std::pow(beta2, static_cast<double>(epoch));
-      p.array() -= s.learning_rate * (m.array() / c1) / ((v.array() / c2).sqrt() + eps);
+    grad = total.head(np) / n + (s.l2 / n) * mask.cwiseProduct(q);
+    ++r.epochs;
+    return total(np) / n + 0.5 * (s.l2 / n) * mask.cwiseProduct(q).squaredNorm();
+  };
+  Eigen::VectorXd grad(np);
+  if (s.optimizer == "lbfgs") {
+    // Full-batch L-BFGS; an epoch is one loss-and-gradient pass (line searches included).
+    LBFGSpp::LBFGSParam<double> param;
+    param.max_iterations = static_cast<int>(std::min<long>(s.epochs, 1L << 30));
+    param.epsilon = 1e-10;
+    param.past = s.tolerance > 0.0 ? 1 : 0;
+    param.delta = s.tolerance;
+    LBFGSpp::LBFGSSolver<double> solver(param);
+    double best = INFINITY;
+    Eigen::VectorXd best_p = p;
+    auto objective = [&](const Eigen::VectorXd& q, Eigen::VectorXd& gq) {
+      const double f = loss_and_gradient(q, gq);
+      if (f < best) {
+        best = f;
+        best_p = q;
+      }
+      return f;
+    };
+    double f = 0.0;
+    try {
+      solver.minimize(objective, p, f);
+    } catch (const std::exception&) {
+      // The line search found no further decrease (round-off near a minimum): keep the best.
     }
-    r.epochs = epoch;
-    r.loss = loss;
-    if (s.tolerance > 0.0 && std::fabs(last - loss) <= s.tolerance * std::fabs(loss)) break;
-    last = loss;
+    p = best_p;
+    r.loss = best;
+  } else {
+    Eigen::VectorXd m = Eigen::VectorXd::Zero(np), v = m;
+    const double beta1 = 0.9, beta2 = 0.999, eps = 1e-8;
+    double last = INFINITY;
+    for (long epoch = 1; epoch <= s.epochs; ++epoch) {
+      const double loss = loss_and_gradient(p, grad);
+      if (s.optimizer == "gd") {
+        p -= s.learning_rate * grad;
+      } else {
+        m = beta1 * m + (1.0 - beta1) * grad;
+        v = beta2 * v + (1.0 - beta2) * grad.cwiseProduct(grad);
+        const double c1 = 1.0 - std::pow(beta1, static_cast<double>(epoch));
+        const double c2 = 1.0 - std::pow(beta2, static_cast<double>(epoch));
+        p.array() -= s.learning_rate * (m.array() / c1) / ((v.array() / c2).sqrt() + eps);
+      }
+      r.loss = loss;
+      if (s.tolerance > 0.0 && std::fabs(last - loss) <= s.tolerance * std::fabs(loss)) break;
+      last = loss;
+    }
   }
   net.set_parameters(p);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

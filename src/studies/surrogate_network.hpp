@@ -1,7 +1,7 @@
 // Back-propagation surrogate of the thesis (table 7.4): one hidden layer of sigmoid units and
 // a linear output layer, trained data-parallel over MPI ranks (each rank the gradient sums of
-// its blocks of rows, added in one MPI_Allreduce), by gradient descent or Adam with an L2
-// penalty.
+// its blocks of rows, added in one MPI_Allreduce), by gradient descent, Adam or L-BFGS with an
+// L2 penalty.
 #pragma once
 
 #include <Eigen/Dense>
@@ -48,7 +48,8 @@ private:
 };
 
 struct TrainSettings {
-  std::string optimizer = "adam"; // "adam" or "gd" (plain gradient descent, the thesis')
+  std::string optimizer = "adam"; // "adam", "gd" (plain gradient descent, the thesis') or
+                                  // "lbfgs" (LBFGS++; epochs bound its iterations)
   double learning_rate = 1e-3;
   double l2 = 1e-4;       // lambda of 0.5 lambda |w|^2 / n, weights only
   long epochs = 5000;     // full-batch steps
@@ -56,7 +57,7 @@ struct TrainSettings {
 };
 
 struct TrainReport {
-  long epochs = 0;
+  long epochs = 0;   // full-batch loss-and-gradient passes made
   double loss = 0.0; // mean squared error / 2 plus the penalty, scaled units
   double seconds = 0.0;
   double seconds_per_epoch = 0.0;

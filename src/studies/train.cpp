@@ -11,11 +11,11 @@
 #include "io/atomic_file.hpp"
 #include "io/summary_json.hpp"
 #include "studies/binding.hpp"
-#include "studies/design.hpp"
 #include "studies/results_table.hpp"
 #include "studies/surrogate_model.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,7 +23,6 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
-#include <sstream>
 
 namespace pstac::studies {
 
@@ -35,7 +34,8 @@ using config::Type;
 config::Schema make_train_schema() {
   config::Schema s;
   s.scenario = "train";
-  s.help = "Study: a surrogate network fitted to a results table (thesis table 7.4).";
+  s.help = "Study: a surrogate (the thesis' network of table 7.4, or a Gaussian process) fitted "
+           "to a results table.";
   auto& t = s.section("train");
   t.help = "The table, its columns and the network and training settings.";
   t.keys = {
@@ -44,10 +44,18 @@ config::Schema make_train_schema() {
           config::key("inputs", Type::String, Dim::None, "", "Input columns, comma-separated.")),
       config::required(
           config::key("outputs", Type::String, Dim::None, "", "Output columns, comma-separated.")),
+      config::key("also_tables", Type::String, Dim::None, "",
+                  "More results tables with the same columns, comma-separated, relative to this "
+                  "file (e.g. the farm of points an active-learning step proposed)."),
+      config::choice("model", {"network", "gp"}, "network",
+                     "network: the thesis' sigmoid network; gp: a Gaussian process per output "
+                     "(Matern 5/2, hyper-parameters by marginal likelihood) with an "
+                     "uncertainty on each prediction, for small designs."),
       config::key("hidden", Type::Integer, Dim::None, "200",
                   "Sigmoid units of the hidden layer (thesis: 200).", 1, 1e5),
-      config::choice("optimizer", {"adam", "gd"}, "adam",
-                     "adam, or gd: plain full-batch gradient descent (the thesis')."),
+      config::choice("optimizer", {"adam", "gd", "lbfgs"}, "adam",
+                     "adam; gd: plain full-batch gradient descent (the thesis'); lbfgs: "
+                     "full-batch L-BFGS (LBFGS++), epochs bounding its iterations."),
       config::key("learning_rate", Type::Real, Dim::None, "0.01",
                   "Step size (the thesis' gradient descent: 1e-4).", 0, 10),
       config::key("l2", Type::Real, Dim::None, "0.1",
@@ -66,27 +74,6 @@ config::Schema make_train_schema() {
   return s;
 }
 
-config::Schema make_predict_schema() {
-  config::Schema s;
-  s.scenario = "predict";
-  s.help = "Study: a trained surrogate (model.json) evaluated at new inputs.";
-  auto& p = s.section("predict");
-  p.help = "The model and the inputs.";
-  p.keys = {
-      config::required(config::existing_file("model", "A model.json written by scenario train.")),
-      config::key("at", Type::String, Dim::None, "",
-                  "Input points 'name=value, name=value; ...' (the model's units, SI for a "
-                  "farm)."),
-      config::key("grid", Type::String, Dim::None, "",
-                  "Instead of `at`: a full grid 'name LO HI N, ...' over every input (a process "
-                  "map; scripts/plot_surrogate_map.py draws it)."),
-  };
-  auto& out = s.section("output");
-  out.help = "predictions.csv.";
-  out.keys = {config::key("dir", Type::String, Dim::None, "results/predict", "Directory.")};
-  return s;
-}
-
 Eigen::MatrixXd rows_of(const Eigen::MatrixXd& m, const std::vector<long>& idx) {
   Eigen::MatrixXd out(static_cast<Eigen::Index>(idx.size()), m.cols());
   for (std::size_t k = 0; k < idx.size(); ++k)
@@ -99,98 +86,38 @@ struct Fitted {
   TrainReport report;
 };
 
+struct FitSettings {
+  std::string model; // network or gp
+  TrainSettings train;
+  int hidden = 200;
+  std::uint64_t seed = 1;
+};
+
 Fitted fit(const TableColumns& in, const TableColumns& out, const std::vector<long>& train,
-           const TrainSettings& s, int hidden, std::uint64_t seed, MPI_Comm comm) {
+           const FitSettings& s, MPI_Comm comm) {
   Fitted f;
   const Eigen::MatrixXd x = rows_of(in.values, train), t = rows_of(out.values, train);
   f.model.input_scaling = ColumnScaling::fit(x);
   f.model.output_scaling = ColumnScaling::fit(t);
-  f.model.network =
-      SigmoidNetwork(static_cast<int>(x.cols()), hidden, static_cast<int>(t.cols()), seed);
-  f.report = train_network(f.model.network, f.model.input_scaling.to_unit(x),
-                           f.model.output_scaling.to_unit(t), s, comm);
+  const Eigen::MatrixXd xu = f.model.input_scaling.to_unit(x);
+  const Eigen::MatrixXd tu = f.model.output_scaling.to_unit(t);
+  f.model.kind = s.model;
+  if (s.model == "gp") {
+    // Small designs: every rank fits the same processes (the same operations, the same bits).
+    const auto t0 = std::chrono::steady_clock::now();
+    for (Eigen::Index c = 0; c < tu.cols(); ++c)
+      f.model.gps.push_back(GaussianProcess::fit(xu, tu.col(c)));
+    f.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } else {
+    f.model.network =
+        SigmoidNetwork(static_cast<int>(x.cols()), s.hidden, static_cast<int>(t.cols()), s.seed);
+    f.report = train_network(f.model.network, xu, tu, s.train, comm);
+  }
   f.model.inputs = in.names;
   f.model.input_units = in.units;
   f.model.outputs = out.names;
   f.model.output_units = out.units;
   return f;
-}
-
-// "name=value, name=value" -> pairs; throws InputError naming `where` for an item without '='.
-std::vector<std::pair<std::string, std::string>> assignments(const std::string& text,
-                                                             const std::string& where) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const std::string& item : split_list(text)) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      throw InputError(where + ": expected name=value, got '" + item + "'");
-    out.emplace_back(trim_text(item.substr(0, eq)), trim_text(item.substr(eq + 1)));
-  }
-  return out;
-}
-
-// [predict] grid "name LO HI N, ...": every combination of the axes, the last input fastest
-// (the full-factorial expansion of the farm's designs). Every input of the model needs an axis.
-Eigen::MatrixXd grid_inputs(const config::Config& cfg, const SurrogateModel& m) {
-  const std::string where = cfg.where("predict", "grid");
-  std::vector<DesignFactor> axes(m.inputs.size());
-  for (const std::string& item : split_list(cfg.string("predict", "grid"))) {
-    std::istringstream in(item);
-    std::string name;
-    double lo = 0.0, hi = 0.0;
-    long n = 0;
-    if (!(in >> name >> lo >> hi >> n) || n < 2 || !(lo < hi))
-      throw InputError(where + ": expected 'name LO HI N' with LO < HI and N >= 2, got '" + item +
-                       "'");
-    const auto it = std::find(m.inputs.begin(), m.inputs.end(), name);
-    if (it == m.inputs.end())
-      throw InputError(where + ": '" + name + "' is not an input of the model");
-    DesignFactor& axis = axes[static_cast<std::size_t>(it - m.inputs.begin())];
-    axis.name = name;
-    for (long k = 0; k < n; ++k) {
-      axis.level_si.push_back(lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(n - 1));
-      axis.levels.emplace_back();
-    }
-  }
-  for (std::size_t c = 0; c < axes.size(); ++c)
-    if (axes[c].levels.empty())
-      throw InputError(where + ": no axis for the model's input '" + m.inputs[c] + "'");
-  const std::vector<DesignPoint> points = expand_design(DesignType::FullFactorial, axes, 0, 0);
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(points.size()),
-                    static_cast<Eigen::Index>(axes.size()));
-  for (std::size_t p = 0; p < points.size(); ++p)
-    for (std::size_t c = 0; c < axes.size(); ++c)
-      x(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(c)) = points[p].si[c];
-  return x;
-}
-
-// [predict] at "name=value, ...; ...": one row per point, every input given.
-Eigen::MatrixXd point_inputs(const config::Config& cfg, const SurrogateModel& m) {
-  const std::string where = cfg.where("predict", "at");
-  const std::vector<std::string> points = split_list(cfg.string("predict", "at"), ';');
-  Eigen::MatrixXd x(static_cast<Eigen::Index>(points.size()),
-                    static_cast<Eigen::Index>(m.inputs.size()));
-  for (std::size_t p = 0; p < points.size(); ++p) {
-    std::vector<bool> seen(m.inputs.size(), false);
-    for (const auto& [name, value] : assignments(points[p], where)) {
-      const auto it = std::find(m.inputs.begin(), m.inputs.end(), name);
-      if (it == m.inputs.end())
-        throw InputError(where + ": '" + name + "' is not an input of the model (" +
-                         fmt::format("{}", fmt::join(m.inputs, ", ")) + ")");
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0')
-        throw InputError(where + ": '" + value + "' is not a number");
-      const auto c = static_cast<std::size_t>(it - m.inputs.begin());
-      x(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(c)) = v;
-      seen[c] = true;
-    }
-    for (std::size_t c = 0; c < seen.size(); ++c)
-      if (!seen[c])
-        throw InputError(
-            fmt::format("{}: point {} does not give input '{}'", where, p + 1, m.inputs[c]));
-  }
-  return x;
 }
 
 // N-RMS % and R of each output on some rows.
@@ -218,11 +145,6 @@ const config::Schema& train_schema() {
   return schema;
 }
 
-const config::Schema& predict_schema() {
-  static const config::Schema schema = make_predict_schema();
-  return schema;
-}
-
 int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   int rank = 0, nranks = 1;
   MPI_Comm_rank(ctx.comm, &rank);
@@ -233,17 +155,32 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   const std::vector<std::string> out_names = split_list(cfg.string("train", "outputs"));
   if (in_names.empty() || out_names.empty())
     throw InputError(cfg.where("train", "inputs") + ": give at least one input and one output");
-  // Every rank reads the (small) table itself: no broadcast needed, the same rows everywhere.
-  const TableColumns in = read_results_columns(table, in_names);
-  const TableColumns out = read_results_columns(table, out_names);
+  std::vector<std::string> tables{table};
+  const std::filesystem::path here = std::filesystem::path(cfg.source_file()).parent_path();
+  for (const std::string& t : split_list(cfg.string("train", "also_tables"))) {
+    const std::filesystem::path p =
+        std::filesystem::path(t).is_absolute() ? std::filesystem::path(t) : here / t;
+    if (!std::filesystem::exists(p))
+      throw InputError(cfg.where("train", "also_tables") + ": no file '" + p.string() + "'");
+    tables.push_back(p.string());
+  }
+  // Every rank reads the (small) tables itself: no broadcast needed, the same rows everywhere.
+  TableColumns in = read_results_columns(tables[0], in_names);
+  TableColumns out = read_results_columns(tables[0], out_names);
+  for (std::size_t k = 1; k < tables.size(); ++k) {
+    append_rows(in, read_results_columns(tables[k], in_names), tables[k]);
+    append_rows(out, read_results_columns(tables[k], out_names), tables[k]);
+  }
   const long n = static_cast<long>(in.values.rows());
-  TrainSettings s;
-  s.optimizer = cfg.string("train", "optimizer");
-  s.learning_rate = cfg.real("train", "learning_rate");
-  s.l2 = cfg.real("train", "l2");
-  s.epochs = static_cast<long>(cfg.integer("train", "epochs"));
-  const int hidden = static_cast<int>(cfg.integer("train", "hidden"));
-  const auto seed = static_cast<std::uint64_t>(cfg.integer("train", "seed"));
+  FitSettings s;
+  s.model = cfg.string("train", "model");
+  s.train.optimizer = cfg.string("train", "optimizer");
+  s.train.learning_rate = cfg.real("train", "learning_rate");
+  s.train.l2 = cfg.real("train", "l2");
+  s.train.epochs = static_cast<long>(cfg.integer("train", "epochs"));
+  s.hidden = static_cast<int>(cfg.integer("train", "hidden"));
+  s.seed = static_cast<std::uint64_t>(cfg.integer("train", "seed"));
+  const auto seed = s.seed;
   // The split: rows in a seeded shuffle (raw engine output, the same everywhere); the first
   // test_fraction of them are the test rows.
   std::vector<long> order(static_cast<std::size_t>(n));
@@ -260,25 +197,49 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     throw InputError(
         fmt::format("{}: {} finished rows leave {} for training", table, n, train.size()));
   if (root && !ctx.quiet)
-    std::printf("pstac: train: %ld rows of %s (%zu train, %zu test), %zu inputs, %zu outputs, %d "
-                "hidden units, %s, %ld epochs on %d rank(s)\n",
-                n, table.c_str(), train.size(), test.size(), in_names.size(), out_names.size(),
-                hidden, s.optimizer.c_str(), s.epochs, nranks);
-  Fitted f = fit(in, out, train, s, hidden, seed, ctx.comm);
-  f.model.source = table;
+    std::printf("pstac: train: %ld rows of %s (%zu train, %zu test), %zu inputs, %zu outputs, "
+                "%s on %d rank(s)\n",
+                n, fmt::format("{}", fmt::join(tables, ", ")).c_str(), train.size(), test.size(),
+                in_names.size(), out_names.size(),
+                s.model == "gp" ? "Gaussian process (Matern 5/2)"
+                                : fmt::format("{} hidden units, {}, {} epochs", s.hidden,
+                                              s.train.optimizer, s.train.epochs)
+                                      .c_str(),
+                nranks);
+  Fitted f = fit(in, out, train, s, ctx.comm);
+  f.model.sources = tables;
   nlohmann::json report;
   report["study"] = "train";
   report["table"] = table;
+  report["tables"] = tables;
+  report["model"] = s.model;
   report["rows"] = n;
   report["train_rows"] = train.size();
   report["test_rows"] = test.size();
   report["ranks"] = nranks;
-  report["settings"] = {
-      {"hidden", hidden}, {"optimizer", s.optimizer}, {"learning_rate", s.learning_rate},
-      {"l2", s.l2},       {"epochs", s.epochs},       {"seed", seed}};
-  report["final_loss"] = f.report.loss;
   report["seconds"] = f.report.seconds;
-  report["seconds_per_epoch"] = f.report.seconds_per_epoch;
+  if (s.model == "gp") {
+    // Per output: the fitted hyper-parameters, length scales in units of half the input's range.
+    for (std::size_t c = 0; c < f.model.gps.size(); ++c) {
+      const GaussianProcessHyper& h = f.model.gps[c].hyper();
+      report["processes"][out_names[c]] = {
+          {"length_scales",
+           std::vector<double>(h.length.data(), h.length.data() + h.length.size())},
+          {"signal_variance", h.signal},
+          {"noise_variance", h.noise},
+          {"log_marginal_likelihood", f.model.gps[c].log_marginal_likelihood()}};
+    }
+  } else {
+    report["settings"] = {{"hidden", s.hidden},
+                          {"optimizer", s.train.optimizer},
+                          {"learning_rate", s.train.learning_rate},
+                          {"l2", s.train.l2},
+                          {"epochs", s.train.epochs},
+                          {"seed", seed}};
+    report["final_loss"] = f.report.loss;
+    report["epochs_run"] = f.report.epochs;
+    report["seconds_per_epoch"] = f.report.seconds_per_epoch;
+  }
   report["train_errors"] = errors(f.model, in, out, train);
   report["test_errors"] = errors(f.model, in, out, test);
   // k-fold cross-validation over all rows: each fold held out once.
@@ -289,7 +250,7 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
       std::vector<long> hold, rest;
       for (std::size_t i = 0; i < order.size(); ++i)
         (static_cast<long>(i) % k == fold ? hold : rest).push_back(order[i]);
-      const Fitted g = fit(in, out, rest, s, hidden, seed, ctx.comm);
+      const Fitted g = fit(in, out, rest, s, ctx.comm);
       folds.push_back(errors(g.model, in, out, hold));
     }
     report["cross_validation"] = folds;
@@ -331,43 +292,14 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                               .c_str()
                         : "no test rows");
       }
-      std::printf("pstac: train: %.3g s (%.3g ms per epoch on %d rank(s)); model %s\n",
-                  f.report.seconds, 1e3 * f.report.seconds_per_epoch, nranks,
-                  (dir / "model.json").c_str());
+      if (s.model == "gp")
+        std::printf("pstac: train: %.3g s; model %s\n", f.report.seconds,
+                    (dir / "model.json").c_str());
+      else
+        std::printf("pstac: train: %.3g s (%.3g ms per epoch on %d rank(s)); model %s\n",
+                    f.report.seconds, 1e3 * f.report.seconds_per_epoch, nranks,
+                    (dir / "model.json").c_str());
     }
-  }
-  return 0;
-}
-
-int predict_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  int rank = 0;
-  MPI_Comm_rank(ctx.comm, &rank);
-  const SurrogateModel m = SurrogateModel::load(cfg.string("predict", "model"));
-  const bool has_at = !trim_text(cfg.string("predict", "at")).empty();
-  const bool has_grid = !trim_text(cfg.string("predict", "grid")).empty();
-  if (has_at == has_grid)
-    throw InputError(cfg.source_file() + ": [predict] needs either `at` or `grid`");
-  const Eigen::MatrixXd x = has_at ? point_inputs(cfg, m) : grid_inputs(cfg, m);
-  const Eigen::MatrixXd y = m.predict(x);
-  if (rank == 0) {
-    const std::filesystem::path dir = cfg.string("output", "dir");
-    std::filesystem::create_directories(dir);
-    std::string csv;
-    for (std::size_t c = 0; c < m.inputs.size(); ++c) csv += (c ? "," : "") + m.inputs[c];
-    for (const auto& o : m.outputs) csv += "," + o;
-    csv += "\n";
-    for (Eigen::Index p = 0; p < x.rows(); ++p) {
-      std::string line;
-      for (Eigen::Index c = 0; c < x.cols(); ++c)
-        line += fmt::format("{}{:.10g}", c ? "," : "", x(p, c));
-      for (Eigen::Index c = 0; c < y.cols(); ++c) line += fmt::format(",{:.10g}", y(p, c));
-      csv += line + "\n";
-      if (!ctx.nested && has_at) std::printf("pstac: predict: %s\n", line.c_str());
-    }
-    io::write_text_atomic(dir / "predictions.csv", csv);
-    if (!ctx.nested && has_grid)
-      std::printf("pstac: predict: %lld grid points in %s\n", static_cast<long long>(x.rows()),
-                  (dir / "predictions.csv").c_str());
   }
   return 0;
 }

@@ -32,6 +32,8 @@ if(TARGET pstac)
   pstac_script_test("cli/farm" check_farm.sh farm mpi 600)
   # The surrogate studies: train on 1 and 2 ranks, predict, a table with a missing output.
   pstac_script_test("cli/train_predict" check_train.sh train mpi 300)
+  # The Gaussian process, the operator query, proposals and a farm of a table of points.
+  pstac_script_test("cli/gp_query" check_gp_query.sh gp_query mpi 300)
   # The same through a real one-node Slurm (array + dependent gather); needs root to start it.
   pstac_script_test("cli/farm_slurm" check_farm_slurm.sh farm_slurm mpi 600 RUN_SERIAL TRUE)
   # The rest check: a pile with a tangential spring ends at rest, a pure-slider pile creeps.

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 using namespace pstac::studies;
 
@@ -42,7 +43,7 @@ TEST_CASE("data-parallel training equals one-rank training bit for bit", "[mpi][
   s.epochs = 400;
   s.learning_rate = 1e-2;
   s.l2 = 0.1;
-  for (const char* opt : {"adam", "gd"}) {
+  for (const char* opt : {"adam", "gd", "lbfgs"}) {
     s.optimizer = opt;
     SigmoidNetwork one(2, 40, 1, 9), all(2, 40, 1, 9);
     train_network(one, x, t, s, MPI_COMM_SELF);
@@ -51,7 +52,11 @@ TEST_CASE("data-parallel training equals one-rank training bit for bit", "[mpi][
     INFO(opt << " on " << size_of(MPI_COMM_WORLD) << " ranks: relative difference " << diff << ", "
              << r.seconds_per_epoch * 1e3 << " ms per epoch");
     CHECK(diff == 0.0);
-    CHECK(r.epochs == 400);
+    // L-BFGS counts loss-and-gradient passes, line searches included; the others one per step.
+    if (std::string(opt) == "lbfgs")
+      CHECK(r.epochs >= 400);
+    else
+      CHECK(r.epochs == 400);
   }
 }
 
@@ -60,16 +65,21 @@ TEST_CASE("the network recovers a known function from noisy samples", "[mpi][stu
   known_function(300, 11, 0.02, x, t);
   known_function(200, 12, 0.0, xv, tv); // held-out, noise-free: the function itself
   const ColumnScaling sx = ColumnScaling::fit(x), st = ColumnScaling::fit(t);
-  SigmoidNetwork net(2, 30, 1, 3);
-  TrainSettings s;
-  s.epochs = 4000;
-  s.learning_rate = 1e-2;
-  s.l2 = 1e-3;
-  train_network(net, sx.to_unit(x), st.to_unit(t), s, MPI_COMM_WORLD);
-  const Eigen::VectorXd pred = st.from_unit(net.predict(sx.to_unit(xv))).col(0);
-  const double e = nrms_percent(pred, tv.col(0)), r = pearson_r(pred, tv.col(0));
-  INFO("held-out N-RMS " << e << " %, R " << r);
-  // The noise alone is 0.02 on a range of about 2.8: 0.7 %.
-  CHECK(e < 2.5);
-  CHECK(r > 0.995);
+  // Adam for 4000 epochs; L-BFGS for at most 1000 iterations.
+  for (const char* opt : {"adam", "lbfgs"}) {
+    SigmoidNetwork net(2, 30, 1, 3);
+    TrainSettings s;
+    s.optimizer = opt;
+    s.epochs = std::string(opt) == "adam" ? 4000 : 1000;
+    s.learning_rate = 1e-2;
+    s.l2 = 1e-3;
+    const TrainReport rep = train_network(net, sx.to_unit(x), st.to_unit(t), s, MPI_COMM_WORLD);
+    const Eigen::VectorXd pred = st.from_unit(net.predict(sx.to_unit(xv))).col(0);
+    const double e = nrms_percent(pred, tv.col(0)), r = pearson_r(pred, tv.col(0));
+    INFO(opt << ": held-out N-RMS " << e << " %, R " << r << " after " << rep.epochs
+             << " passes, loss " << rep.loss);
+    // The noise alone is 0.02 on a range of about 2.8: 0.7 %.
+    CHECK(e < 2.5);
+    CHECK(r > 0.995);
+  }
 }
