@@ -35,7 +35,7 @@ def overlay_design(ax, design, a, b, out=None, label=True):
     if not ca or not cb:
         return
     ax.scatter([float(r[ca]) for r in pts], [float(r[cb]) for r in pts], c="w", edgecolors="k",
-               s=28, label="design points" if label else None, zorder=3)
+               s=28, label="design points" if label else None, zorder=3, clip_on=False)
     col = names.get(out) if out else None
     if col:
         for r in pts:
@@ -100,14 +100,15 @@ def main():
     ans = q.get("answer")
     if ans:
         ax.scatter([ans["inputs"][a]], [ans["inputs"][b]], marker="*", s=260, c="gold",
-                   edgecolors="k", zorder=4, label=f"largest {q['maximize']}")
+                   edgecolors="k", zorder=4, clip_on=False, label=f"largest {q['maximize']}")
     prop = os.path.join(d, "proposed.csv")
     if os.path.exists(prop):
         pr = list(csv.DictReader(open(prop)))
         names = {c.split(" [")[0]: c for c in (pr[0].keys() if pr else [])}
         if pr and a in names and b in names:
             ax.scatter([float(r[names[a]]) for r in pr], [float(r[names[b]]) for r in pr],
-                       marker="x", s=60, c="b", zorder=4, label="proposed next points")
+                       marker="x", s=60, c="b", zorder=4, clip_on=False,
+                       label="proposed next points")
     ax.set_xlabel(a)
     ax.set_ylabel(b)
     ax.set_title(f"hybrid map: {q['limits']}\nsolid: P = {q['confidence']}, dashed: P = 0.5",

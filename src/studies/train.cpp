@@ -121,12 +121,11 @@ Fitted fit(const TableColumns& in, const TableColumns& out, const std::vector<lo
 }
 
 // N-RMS % and R of each output on some rows.
-nlohmann::json errors(const SurrogateModel& m, const TableColumns& in, const TableColumns& out,
-                      const std::vector<long>& idx) {
+// N-RMS % and R of each output from predictions p of the true rows t.
+nlohmann::json errors_of(const Eigen::MatrixXd& p, const Eigen::MatrixXd& t,
+                         const TableColumns& out) {
   nlohmann::json j = nlohmann::json::object();
-  if (idx.size() < 2) return j;
-  const Eigen::MatrixXd p = m.predict(rows_of(in.values, idx));
-  const Eigen::MatrixXd t = rows_of(out.values, idx);
+  if (t.rows() < 2) return j;
   // In % of the output's range over the whole table: a small test set's own range would make
   // the same errors look several times larger.
   for (Eigen::Index c = 0; c < t.cols(); ++c) {
@@ -136,6 +135,12 @@ nlohmann::json errors(const SurrogateModel& m, const TableColumns& in, const Tab
         {"r", pearson_r(p.col(c), t.col(c))}};
   }
   return j;
+}
+
+nlohmann::json errors(const SurrogateModel& m, const TableColumns& in, const TableColumns& out,
+                      const std::vector<long>& idx) {
+  if (idx.size() < 2) return nlohmann::json::object();
+  return errors_of(m.predict(rows_of(in.values, idx)), rows_of(out.values, idx), out);
 }
 
 } // namespace
@@ -242,18 +247,25 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   }
   report["train_errors"] = errors(f.model, in, out, train);
   report["test_errors"] = errors(f.model, in, out, test);
-  // k-fold cross-validation over all rows: each fold held out once.
+  // k-fold cross-validation over all rows: each fold held out once. Besides each fold's
+  // errors, the held-out predictions of all folds together (one row per fold, as leave-one-out
+  // with folds = rows, still gives an estimate).
   if (const long k = static_cast<long>(cfg.integer("train", "folds")); k >= 2) {
     if (k > n) throw InputError(cfg.where("train", "folds") + ": more folds than rows");
     nlohmann::json folds = nlohmann::json::array();
+    Eigen::MatrixXd pooled(out.values.rows(), out.values.cols());
     for (long fold = 0; fold < k; ++fold) {
       std::vector<long> hold, rest;
       for (std::size_t i = 0; i < order.size(); ++i)
         (static_cast<long>(i) % k == fold ? hold : rest).push_back(order[i]);
       const Fitted g = fit(in, out, rest, s, ctx.comm);
       folds.push_back(errors(g.model, in, out, hold));
+      const Eigen::MatrixXd p = g.model.predict(rows_of(in.values, hold));
+      for (std::size_t r = 0; r < hold.size(); ++r)
+        pooled.row(hold[r]) = p.row(static_cast<Eigen::Index>(r));
     }
     report["cross_validation"] = folds;
+    report["cross_validation_pooled"] = errors_of(pooled, out.values, out);
   }
   if (root) {
     const std::filesystem::path dir = cfg.string("output", "dir");
@@ -291,6 +303,19 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                                       te[o]["r"].get<double>())
                               .c_str()
                         : "no test rows");
+        if (report.contains("cross_validation_pooled")) {
+          const double r = report["cross_validation_pooled"][o]["r"].get<double>();
+          std::printf("pstac: train: %s: %ld-fold cross-validation N-RMS %.3g %%, R %.4f\n",
+                      o.c_str(), static_cast<long>(cfg.integer("train", "folds")),
+                      report["cross_validation_pooled"][o]["nrms_percent"].get<double>(), r);
+          // Held-out predictions that hardly follow the data: the design does not resolve
+          // this output (its variation is of the order of the runs' own scatter).
+          if (!(r > 0.5))
+            std::printf("pstac: train: warning: %s: held-out predictions barely follow the "
+                        "data (R %.2f); a map of it shows scatter, not a trend; replicates "
+                        "(a factor simulation.seed) would measure the scatter\n",
+                        o.c_str(), r);
+        }
       }
       if (s.model == "gp")
         std::printf("pstac: train: %.3g s; model %s\n", f.report.seconds,

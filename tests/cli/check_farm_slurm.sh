@@ -59,5 +59,35 @@ print(("PASS" if ok else "FAIL") + f"  gathered {len(rows)} points from the arra
 sys.exit(0 if ok else 1)
 PY
 rc=$?
-[[ $rc == 0 ]] || { for f in pstac-farm*.out; do echo "== $f"; tail -5 "$f"; done; }
-exit $rc
+[[ $rc == 0 ]] || { for f in pstac-farm*.out; do echo "== $f"; tail -5 "$f"; done; exit $rc; }
+# From the gathered table to a process map, as scripts/run-design does after a local farm: a
+# Gaussian process of the tangential restitution over friction and angle, its map and PNG.
+cat >train.ini <<INI
+[run]
+scenario = train
+[train]
+table = $work/farm/results.csv
+inputs = friction, angle
+outputs = tangential_restitution
+model = gp
+test_fraction = 0
+[output]
+dir = $work/train
+INI
+cat >map.ini <<INI
+[run]
+scenario = predict
+[predict]
+model = $work/train/model.json
+grid = friction 0.1 0.2 11, angle 0.1745 0.6981 11
+[output]
+dir = $work/map
+INI
+if "$exe" train.ini >train.log 2>&1 && "$exe" map.ini >map.log 2>&1 &&
+  /usr/bin/python3 "$src/scripts/plot_surrogate_map.py" map farm >plot.log 2>&1 &&
+  [[ -s map/map_tangential_restitution.png ]]; then
+  echo "PASS  the gathered table trains a surrogate and draws its map (map/map_tangential_restitution.png)"
+else
+  echo "FAIL  table to map: $(tail -2 train.log map.log plot.log)"
+  exit 1
+fi
