@@ -1,0 +1,216 @@
+#include "dem/bonds.hpp"
+
+#include "dem/contact/linear_normal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace pstac::dem {
+
+namespace {
+
+constexpr std::size_t kWords = 9; // lo, hi, length0, stiffness, strength, damping, shear xyz
+
+bool key_less(const Bond& a, const Bond& b) {
+  return std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
+}
+
+} // namespace
+
+BondSet::BondSet(Domain domain, MaterialTable materials, BondParams params)
+    : domain_(domain), materials_(std::move(materials)), params_(params) {}
+
+void BondSet::index(const ParticleStore& p) {
+  slot_.clear();
+  owned_flag_.assign(p.size(), 0);
+  // Owned copies first: a periodic image of an owned particle must not take its place.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!(p.flags[i] & kGhost)) {
+      slot_[p.gid[i]] = static_cast<std::int32_t>(i);
+      owned_flag_[i] = 1;
+    }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.flags[i] & kGhost) slot_.emplace(p.gid[i], static_cast<std::int32_t>(i));
+  indexed_size_ = p.size();
+}
+
+void BondSet::sort_unique() {
+  std::sort(bonds_.begin(), bonds_.end(), key_less);
+  bonds_.erase(
+      std::unique(bonds_.begin(), bonds_.end(),
+                  [](const Bond& a, const Bond& b) { return a.lo == b.lo && a.hi == b.hi; }),
+      bonds_.end());
+}
+
+long BondSet::bond(const ParticleStore& p, double distance_ratio) {
+  if (!(distance_ratio >= 1.0))
+    throw std::invalid_argument("bond distance ratio " + std::to_string(distance_ratio) +
+                                " is below contact (>= 1 needed)");
+  index(p);
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  // A cell grid over every copy (owned and ghost) with cells at least one bonding reach wide.
+  // A ghost holds its owner's position bits (its periodic image is not applied), so along a
+  // periodic axis the cells wrap: n cells over the period, neighbours taken modulo n.
+  const double reach_max = std::max(2.0 * r_max * distance_ratio, 1e-300);
+  const Vec3 L = domain_.length();
+  const double lo_a[3] = {domain_.lo.x, domain_.lo.y, domain_.lo.z};
+  const double len[3] = {L.x, L.y, L.z};
+  long ncell[3] = {0, 0, 0}; // 0: not periodic
+  double width[3];
+  for (int a = 0; a < 3; ++a) {
+    width[a] = reach_max;
+    if (domain_.periodic[a]) {
+      ncell[a] = std::max(1L, static_cast<long>(std::floor(len[a] / reach_max)));
+      width[a] = len[a] / static_cast<double>(ncell[a]);
+    }
+  }
+  auto cell_of = [&](const Vec3& x, int a) {
+    const double c = a == 0 ? x.x : (a == 1 ? x.y : x.z);
+    const long k = static_cast<long>(std::floor((c - lo_a[a]) / width[a]));
+    return ncell[a] ? ((k % ncell[a]) + ncell[a]) % ncell[a] : k;
+  };
+  using Key = std::tuple<long, long, long>;
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return static_cast<std::size_t>(std::get<0>(k) * 73856093L ^ std::get<1>(k) * 19349663L ^
+                                      std::get<2>(k) * 83492791L);
+    }
+  };
+  std::unordered_map<Key, std::vector<std::int32_t>, Hash> grid;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    grid[{cell_of(p.x[i], 0), cell_of(p.x[i], 1), cell_of(p.x[i], 2)}].push_back(
+        static_cast<std::int32_t>(i));
+  // The cells to visit along an axis: the three around k, wrapped and without repeats.
+  auto around = [&](long k, int a) {
+    std::vector<long> out;
+    for (long d = -1; d <= 1; ++d) {
+      const long c = ncell[a] ? ((k + d) % ncell[a] + ncell[a]) % ncell[a] : k + d;
+      if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+    }
+    return out;
+  };
+  const std::size_t before = bonds_.size();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!owned_flag_[i]) continue;
+    const std::vector<long> ca = around(cell_of(p.x[i], 0), 0), cb = around(cell_of(p.x[i], 1), 1),
+                            cc = around(cell_of(p.x[i], 2), 2);
+    for (const long a : ca)
+      for (const long b : cb)
+        for (const long c : cc) {
+          const auto it = grid.find({a, b, c});
+          if (it == grid.end()) continue;
+          for (const std::int32_t j : it->second) {
+            if (p.gid[j] == p.gid[i] || (owned_flag_[j] && p.gid[j] < p.gid[i])) continue;
+            const bool i_lo = p.gid[i] < p.gid[j];
+            const std::size_t lo = i_lo ? i : j, hi = i_lo ? j : i;
+            // The stored positions are the owners' bits; the minimum image gives the same
+            // separation on every rank.
+            const double d = norm(domain_.displacement(p.x[lo], p.x[hi]));
+            const double reach = distance_ratio * (p.radius[lo] + p.radius[hi]);
+            if (d > reach) continue;
+            const PairParams& pp = materials_.pair(p.material[lo], p.material[hi]);
+            const double m_eq = equivalent_mass(p.mass[lo], p.mass[hi]);
+            const double phi = pair_diameter(p.radius[lo], p.radius[hi]);
+            Bond bnd;
+            bnd.lo = p.gid[lo];
+            bnd.hi = p.gid[hi];
+            BondState& s = bnd.state;
+            s.length0 = d;
+            s.stiffness = bond_stiffness(params_.stiffness_factor, linear_stiffness(pp, m_eq, phi));
+            s.strength = bond_strength(
+                phi, d,
+                bond_max_strength(params_.strength_factor, s.stiffness, pp.delta_max_ratio * phi));
+            s.damping = 2.0 * params_.damping_ratio * std::sqrt(s.stiffness * m_eq);
+            bonds_.push_back(bnd);
+          }
+        }
+  }
+  sort_unique();
+  return static_cast<long>(bonds_.size()) - static_cast<long>(before);
+}
+
+void BondSet::on_rebuild(const ParticleStore& p) {
+  index(p);
+  sort_unique(); // bonds that arrived with migrants
+  // Keep only the bonds with an owned end here.
+  bonds_.erase(std::remove_if(bonds_.begin(), bonds_.end(),
+                              [&](const Bond& b) {
+                                const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
+                                const bool lo_owned = a != slot_.end() && owned_flag_[a->second];
+                                const bool hi_owned = c != slot_.end() && owned_flag_[c->second];
+                                return !lo_owned && !hi_owned;
+                              }),
+               bonds_.end());
+}
+
+void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*owned*/, double dt) {
+  if (p.size() != indexed_size_) index(p);
+  bool any_broken = false;
+  for (Bond& b : bonds_) {
+    const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
+    if (a == slot_.end() || c == slot_.end())
+      throw std::runtime_error("bond " + std::to_string(b.lo) + "-" + std::to_string(b.hi) +
+                               ": a particle is beyond this rank's ghosts (it moved further "
+                               "than a bond can stretch)");
+    const std::int32_t i = a->second, j = c->second;
+    const BondForce f =
+        bond_force(b.state, domain_.displacement(p.x[i], p.x[j]), p.v[i] - p.v[j], dt);
+    if (f.broken) {
+      if (owned_flag_[i]) ++(f.by_tension ? local_.broken_tension : local_.broken_shear);
+      b.lo = -1; // removed below
+      any_broken = true;
+      continue;
+    }
+    if (owned_flag_[i]) p.f[i] += f.force;
+    if (owned_flag_[j]) p.f[j] -= f.force;
+  }
+  if (any_broken)
+    bonds_.erase(
+        std::remove_if(bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.lo < 0; }),
+        bonds_.end());
+}
+
+void BondSet::reduce(MPI_Comm comm) {
+  long intact = 0;
+  for (const Bond& b : bonds_) {
+    const auto a = slot_.find(b.lo);
+    if (a != slot_.end() && owned_flag_[a->second]) ++intact;
+  }
+  long v[3] = {intact, local_.broken_tension, local_.broken_shear};
+  MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_LONG, MPI_SUM, comm);
+  counts_ = {v[0], v[1], v[2]};
+}
+
+void BondSet::take_particle_state(const std::unordered_set<std::int64_t>& leaving,
+                                  std::unordered_map<std::int64_t, std::vector<double>>& out) {
+  // The bonds go with the particle; this rank's copy stays until on_rebuild() finds no owned
+  // end for it here.
+  for (const Bond& b : bonds_)
+    for (const std::int64_t g : {b.lo, b.hi})
+      if (leaving.count(g)) {
+        std::vector<double>& w = out[g];
+        const BondState& s = b.state;
+        w.insert(w.end(), {static_cast<double>(b.lo), static_cast<double>(b.hi), s.length0,
+                           s.stiffness, s.strength, s.damping, s.shear.x, s.shear.y, s.shear.z});
+      }
+}
+
+void BondSet::put_particle_state(std::int64_t /*gid*/, std::span<const double> words) {
+  for (std::size_t k = 0; k + kWords <= words.size(); k += kWords) {
+    Bond b;
+    b.lo = static_cast<std::int64_t>(words[k]);
+    b.hi = static_cast<std::int64_t>(words[k + 1]);
+    b.state = {words[k + 2],
+               words[k + 3],
+               words[k + 4],
+               words[k + 5],
+               {words[k + 6], words[k + 7], words[k + 8]}};
+    bonds_.push_back(b); // duplicates of bonds already here go in on_rebuild()'s sort_unique()
+  }
+}
+
+} // namespace pstac::dem

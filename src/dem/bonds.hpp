@@ -1,0 +1,71 @@
+// BondSet: the bonds of a bonded-particle sample (eqs. 10.1-10.6) as contact state of the
+// particles they join: formed once, their forces added every step, broken bonds gone for good,
+// each bond migrating with its particles between ranks.
+#pragma once
+
+#include "dem/contact/bond_law.hpp"
+#include "dem/domain.hpp"
+#include "dem/force_contributor.hpp"
+#include "dem/materials.hpp"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace pstac::dem {
+
+struct Bond {
+  std::int64_t lo = 0, hi = 0; // the particles' global ids, lo < hi
+  BondState state;
+};
+
+struct BondCounts {
+  long intact = 0;
+  long broken_tension = 0;
+  long broken_shear = 0;
+};
+
+// Parallel scheme: every rank keeps the bonds that touch one of its owned particles, so a bond
+// across a rank boundary lives on both ranks; both evaluate it by the same formula on the same
+// bits (from the lower gid's side), so their copies stay identical and break in the same step.
+// A particle's bond forces are added in (lo, hi) order: the same sum on any rank count. Each
+// break is counted once, by the owner of the bond's lower-gid particle.
+class BondSet : public ForceContributor {
+public:
+  BondSet(Domain domain, MaterialTable materials, BondParams params);
+
+  // Bonds every owned particle to every particle (owned or ghost) whose centre lies within
+  // distance_ratio (r_i + r_j) of its own (>= 1: touching or nearer). Collective only in that
+  // every rank must call it at the same step; returns the bonds formed on this rank's owned
+  // particles. Bonds formed earlier are kept.
+  long bond(const ParticleStore& p, double distance_ratio);
+
+  std::string name() const override { return "bonds"; }
+  void advance(double, double) override {}
+  void on_rebuild(const ParticleStore& p) override;
+  void add_forces(ParticleStore& p, const std::vector<std::int32_t>& owned, double dt) override;
+  void reduce(MPI_Comm comm) override;
+  void take_particle_state(const std::unordered_set<std::int64_t>& leaving,
+                           std::unordered_map<std::int64_t, std::vector<double>>& out) override;
+  void put_particle_state(std::int64_t gid, std::span<const double> words) override;
+
+  // Totals over the ranks, as of the last reduce().
+  const BondCounts& counts() const { return counts_; }
+  // The bonds this rank holds, in (lo, hi) order (for output and tests).
+  const std::vector<Bond>& bonds() const { return bonds_; }
+
+private:
+  void index(const ParticleStore& p);
+  void sort_unique();
+
+  Domain domain_;
+  MaterialTable materials_;
+  BondParams params_;
+  std::vector<Bond> bonds_;
+  std::unordered_map<std::int64_t, std::int32_t> slot_; // gid -> index, the owned copy first
+  std::vector<char> owned_flag_;                        // per index of the last index()
+  BondCounts local_, counts_;
+  std::size_t indexed_size_ = 0;
+};
+
+} // namespace pstac::dem

@@ -1,0 +1,79 @@
+// Bonded-particle model of the thesis (eqs. 10.1-10.6): a "cement paste" bond between two grains
+// that were within the bonding distance when the sample was bonded, a normal and a shear spring
+// of stiffness K_bond = γ K_n, breaking for good once K_bond |Δ_bond| reaches its strength.
+#pragma once
+
+#include "core/hd.hpp"
+#include "core/vec3.hpp"
+#include "dem/contact/pair_geometry.hpp"
+
+namespace pstac::dem {
+
+// The model's factors (table 10.1: γ 0.8, λ 20).
+struct BondParams {
+  double stiffness_factor = 0.8; // γ of eq. 10.1
+  double strength_factor = 20.0; // λ of eq. 10.4
+  // ζ of a dashpot on the bond's stretch rate (2 ζ sqrt(K_bond m_eq)). The thesis' bond has
+  // none (0): an undamped bond rings until it breaks; a quasi-static test wants some.
+  double damping_ratio = 0.0;
+};
+
+// One bond as formed: its rest length, stiffness and strength, and the shear displacement it
+// has accumulated since (rotated to stay in the plane normal to the current line of centres).
+struct BondState {
+  double length0 = 0.0;   // centre distance at bonding (m)
+  double stiffness = 0.0; // K_bond (N/m)
+  double strength = 0.0;  // σ_bond,ij (N)
+  double damping = 0.0;   // dashpot coefficient (N s/m)
+  Vec3 shear{};           // Δ_bond,t (m)
+};
+
+// Eq. 10.1: K_bond = γ K_n, with K_n the pair's normal stiffness (eq. 10.2).
+PSTAC_HD double bond_stiffness(double gamma, double kn) {
+  return gamma * kn;
+}
+
+// Eq. 10.4: the largest force any bond resists, λ K_bond Δ_max.
+PSTAC_HD double bond_max_strength(double lambda, double k_bond, double delta_max) {
+  return lambda * k_bond * delta_max;
+}
+
+// Eq. 10.3: the strength decays with the distance of the centres at bonding,
+// σ_bond,ij = (φ / |C_i - C_j|) σ_bond,max (φ the grain diameter).
+PSTAC_HD double bond_strength(double diameter, double length0, double max_strength) {
+  return diameter / length0 * max_strength;
+}
+
+struct BondForce {
+  Vec3 force{};            // on i (the side whose position comes first in dx); j gets -force
+  double stretch = 0.0;    // |C_i - C_j| - length0 (m), positive in tension
+  bool broken = false;     // this step reached the strength: no force, the bond is gone
+  bool by_tension = false; // broken with the normal part the larger (else by shear)
+};
+
+// The bond's force this step, eqs. 10.5-10.6 (bond terms): -K_bond Δ_bond,n along the line of
+// centres plus -K_bond Δ_bond,t across it, with dx = C_i - C_j and v_rel = v_i - v_j (centre
+// velocities: the thesis' grains do not rotate). Δ_bond,t integrates the tangential relative
+// velocity over the step. The bond breaks when K_bond |Δ_bond| >= strength, |Δ_bond| the length
+// of (stretch, shear): in tension, shear or (as the formula reads) compression. The ordinary
+// contact law acts beside it, as eq. 10.5 adds the two, and alone once the bond is broken.
+PSTAC_HD BondForce bond_force(BondState& b, const Vec3& dx, const Vec3& v_rel, double dt) {
+  BondForce out;
+  const double d = norm(dx);
+  const Vec3 n = dx * (1.0 / d);
+  const double vn = dot(v_rel, n);
+  rotate_into_tangent_plane(b.shear, n);
+  b.shear += (v_rel - n * vn) * dt;
+  out.stretch = d - b.length0;
+  const double s2 = out.stretch * out.stretch, t2 = norm2(b.shear);
+  const double k = b.stiffness;
+  if (k * k * (s2 + t2) >= b.strength * b.strength) {
+    out.broken = true;
+    out.by_tension = out.stretch > 0.0 && s2 >= t2;
+    return out;
+  }
+  out.force = n * (-k * out.stretch - b.damping * vn) - b.shear * k;
+  return out;
+}
+
+} // namespace pstac::dem
