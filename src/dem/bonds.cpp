@@ -157,16 +157,24 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
                                ": a particle is beyond this rank's ghosts (it moved further "
                                "than a bond can stretch)");
     const std::int32_t i = a->second, j = c->second;
-    const BondForce f =
-        bond_force(b.state, domain_.displacement(p.x[i], p.x[j]), p.v[i] - p.v[j], dt);
+    const BondForce f = bond_force(b.state,
+                                   {domain_.displacement(p.x[i], p.x[j]), p.v[i] - p.v[j], p.w[i],
+                                    p.w[j], p.radius[i], p.radius[j]},
+                                   dt);
     if (f.broken) {
       if (owned_flag_[i]) ++(f.by_tension ? local_.broken_tension : local_.broken_shear);
       b.lo = -1; // removed below
       any_broken = true;
       continue;
     }
-    if (owned_flag_[i]) p.f[i] += f.force;
-    if (owned_flag_[j]) p.f[j] -= f.force;
+    if (owned_flag_[i]) {
+      p.f[i] += f.force;
+      p.t[i] += f.torque_i;
+    }
+    if (owned_flag_[j]) {
+      p.f[j] -= f.force;
+      p.t[j] += f.torque_j;
+    }
   }
   if (any_broken)
     bonds_.erase(

@@ -13,8 +13,8 @@ namespace pstac::dem {
 struct BondParams {
   double stiffness_factor = 0.8; // γ of eq. 10.1
   double strength_factor = 20.0; // λ of eq. 10.4
-  // ζ of a dashpot on the bond's stretch rate (2 ζ sqrt(K_bond m_eq)). The thesis' bond has
-  // none (0): an undamped bond rings until it breaks; a quasi-static test wants some.
+  // ζ of a dashpot on the bond's normal and shear rates (2 ζ sqrt(K_bond m_eq)). The thesis'
+  // bond has none (0): an undamped bond rings until it breaks; a quasi-static test wants some.
   double damping_ratio = 0.0;
 };
 
@@ -45,25 +45,42 @@ PSTAC_HD double bond_strength(double diameter, double length0, double max_streng
 }
 
 struct BondForce {
-  Vec3 force{};            // on i (the side whose position comes first in dx); j gets -force
-  double stretch = 0.0;    // |C_i - C_j| - length0 (m), positive in tension
-  bool broken = false;     // this step reached the strength: no force, the bond is gone
-  bool by_tension = false; // broken with the normal part the larger (else by shear)
+  Vec3 force{};                // on i (the side whose position comes first in dx); j gets -force
+  Vec3 torque_i{}, torque_j{}; // of the shear force about each centre
+  double stretch = 0.0;        // |C_i - C_j| - length0 (m), positive in tension
+  bool broken = false;         // this step reached the strength: no force, the bond is gone
+  bool by_tension = false;     // broken with the normal part the larger (else by shear)
+};
+
+// The two ends of a bond as the law needs them: dx = C_i - C_j, the centres' velocity
+// difference v_i - v_j, the spins and radii. The bond's shear acts at the point that splits
+// the line of centres in the ratio of the radii, so a pair turning rigidly (spins equal to its
+// orbital rate) shears nothing.
+struct BondEnds {
+  Vec3 dx, v_rel, w_i, w_j;
+  double r_i = 0.0, r_j = 0.0;
 };
 
 // The bond's force this step, eqs. 10.5-10.6 (bond terms): -K_bond Δ_bond,n along the line of
-// centres plus -K_bond Δ_bond,t across it, with dx = C_i - C_j and v_rel = v_i - v_j (centre
-// velocities: the thesis' grains do not rotate). Δ_bond,t integrates the tangential relative
-// velocity over the step. The bond breaks when K_bond |Δ_bond| >= strength, |Δ_bond| the length
-// of (stretch, shear): in tension, shear or (as the formula reads) compression. The ordinary
-// contact law acts beside it, as eq. 10.5 adds the two, and alone once the bond is broken.
-PSTAC_HD BondForce bond_force(BondState& b, const Vec3& dx, const Vec3& v_rel, double dt) {
+// centres plus -K_bond Δ_bond,t across it; Δ_bond,t integrates the tangential relative velocity
+// of the two ends at the bond's point over the step. With the thesis' grains (no rotation,
+// spins zero) that velocity is the centres' own, so even a rigid turn of the pair shears the
+// bond: such a sample resists bending through its shear springs (a bonded beam deflects like a
+// shear beam; with rotation on it bends like an Euler-Bernoulli one). The bond breaks when
+// K_bond |Δ_bond| >= strength, |Δ_bond| the length of (stretch, shear): in tension, shear or
+// (as the formula reads) compression. The ordinary contact law acts beside it, as eq. 10.5 adds
+// the two, and alone once the bond is broken.
+PSTAC_HD BondForce bond_force(BondState& b, const BondEnds& e, double dt) {
   BondForce out;
-  const double d = norm(dx);
-  const Vec3 n = dx * (1.0 / d);
-  const double vn = dot(v_rel, n);
+  const double d = norm(e.dx);
+  const Vec3 n = e.dx * (1.0 / d);
+  const double a_i = d * e.r_i / (e.r_i + e.r_j), a_j = d - a_i; // centres to the bond point
+  // Velocity of i's end relative to j's at the bond point (i's point at -a_i n, j's at +a_j n).
+  const Vec3 v = e.v_rel + cross(e.w_i, n * (-a_i)) - cross(e.w_j, n * a_j);
+  const double vn = dot(v, n);
+  const Vec3 vt = v - n * vn;
   rotate_into_tangent_plane(b.shear, n);
-  b.shear += (v_rel - n * vn) * dt;
+  b.shear += vt * dt;
   out.stretch = d - b.length0;
   const double s2 = out.stretch * out.stretch, t2 = norm2(b.shear);
   const double k = b.stiffness;
@@ -72,7 +89,10 @@ PSTAC_HD BondForce bond_force(BondState& b, const Vec3& dx, const Vec3& v_rel, d
     out.by_tension = out.stretch > 0.0 && s2 >= t2;
     return out;
   }
-  out.force = n * (-k * out.stretch - b.damping * vn) - b.shear * k;
+  const Vec3 shear_force = b.shear * (-k) - vt * b.damping;
+  out.force = n * (-k * out.stretch - b.damping * vn) + shear_force;
+  out.torque_i = cross(n * (-a_i), shear_force);
+  out.torque_j = cross(n * a_j, shear_force * -1.0);
   return out;
 }
 

@@ -74,7 +74,7 @@ TEST_CASE("a bonded pair pulled apart breaks at the formula's force", "[dem][bon
     for (; steps < 10000000; ++steps) {
       const Vec3 vel = shear ? Vec3{0.0, v, 0.0} : Vec3{v, 0.0, 0.0};
       xi += vel * dt;
-      f = bond_force(b, xi, vel, dt);
+      f = bond_force(b, {xi, vel, {}, {}, kR, kR}, dt);
       if (f.broken) break;
       peak = std::max(peak, norm(f.force));
       if (!shear && f.stretch > 0.0)
@@ -149,4 +149,92 @@ TEST_CASE("bond distance below contact is refused", "[dem][bonds]") {
   BondSet b(dom, rock_table(), BondParams{});
   ParticleStore p;
   CHECK_THROWS_WITH(b.bond(p, 0.9), Catch::Contains("below contact"));
+}
+
+TEST_CASE("a bonded cantilever: Euler-Bernoulli with rotation, a shear beam without",
+          "[dem][bonds][beam]") {
+  ensure_mpi();
+  // A 3 x 3 bundle of bonded chains, simple cubic at spacing s = 1.04 diameters, 22 layers
+  // along x; the first two layers fixed (the clamp at layer 1), the other 20 free (L = 20 s),
+  // under a weak gravity g along -z. Only face neighbours are bonded (reach 1.1 diameters).
+  // Each chain carries axial force K_bond s eps, so EI = K_bond s sum(z_i^2) = 6 K_bond s^3,
+  // and the layers' shear springs give GA = 9 K_bond s. With q = 9 m g / s:
+  // - grains that rotate: the tip deflects q L^4 / (8 EI) in bending plus q L^2 / (2 GA) in
+  //   shear (0.7 % of the bending part here): Euler-Bernoulli;
+  // - the thesis' grains (no rotation): a bond turning with the beam is sheared by it, so the
+  //   shear springs carry the slope itself; the sections stay upright (turning them would shear
+  //   the bonds within each layer) and the beam deflects as a shear beam, q L^2 / (2 GA) in the
+  //   continuum, about 140 times stiffer than Euler-Bernoulli here.
+  const double s_ = 1.04 * 2.0 * kR;
+  const int layers = 22, clamp = 2;
+  const double g = 0.5;
+  const Expected e = expected(s_, 0.8, 20.0);
+  const double m = grain_mass();
+  const double ei = 6.0 * e.kb * s_ * s_ * s_, ga = 9.0 * e.kb * s_;
+  const double q = 9.0 * m * g / s_, len = (layers - clamp) * s_;
+  const double bending = q * std::pow(len, 4) / (8.0 * ei), shear = q * len * len / (2.0 * ga);
+  // The first bending mode's period 2 pi / (3.516 sqrt(EI / (mu L^4))), mu = 9 m / s.
+  const double period = 2.0 * kPiTest / (3.516 * std::sqrt(ei / (9.0 * m / s_ * std::pow(len, 4))));
+  // The shear beam of 20 layers exactly: the bond after layer j from the tip carries j layers'
+  // weight, so the tip drops sum_j j m g / K_bond = 210 m g / K_bond (the continuum's 200).
+  const int n_free = layers - clamp;
+  const double shear_discrete = 0.5 * n_free * (n_free + 1) * m * g / e.kb;
+  for (const bool rotation : {true, false}) {
+    const double expected_tip = rotation ? bending + shear : shear_discrete;
+    SolverSettings st;
+    st.gravity = {0, 0, -g};
+    st.rotation = rotation;
+    st.skin = 0.2 * kR;
+    st.dt = 5e-6; // 70 steps per period of one bond
+    Domain dom;
+    dom.lo = {-2e-3, -3e-3, -4e-3};
+    dom.hi = {layers * s_ + 2e-3, 3e-3, 3e-3};
+    Solver solver(MPI_COMM_SELF, dom, rock_table(), {}, st);
+    BondParams bp;
+    bp.damping_ratio = 0.3; // to come to rest
+    auto owned_bonds = std::make_unique<BondSet>(dom, rock_table(), bp);
+    BondSet* bonds = owned_bonds.get();
+    solver.add_contributor(std::move(owned_bonds));
+    for (int ix = 0; ix < layers; ++ix)
+      for (int iy = -1; iy <= 1; ++iy)
+        for (int iz = -1; iz <= 1; ++iz)
+          solver.particles.add((ix * 3 + iy + 1) * 3 + iz + 1, {(ix + 0.5) * s_, iy * s_, iz * s_},
+                               kR, kRho, 0, ix < clamp ? kFixed : 0u);
+    solver.step();
+    REQUIRE(bonds->bond(solver.particles, 1.1) == 3L * 9 * layers - 9 - 2L * 3 * layers);
+    // 12 periods of the rotating beam's first mode (the shear beam's is shorter). The bond
+    // dashpots damp that slow mode little (their damping acts at the bonds' own frequency),
+    // so the static deflection is the tip's mean over the last 4 periods: a beam loaded at
+    // rest oscillates about its static shape.
+    const auto& P = solver.particles;
+    auto tip_now = [&] {
+      double z = 0.0;
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.gid[i] / 9 == layers - 1) z += P.x[i].z / 9.0; // the layer started at z = 0
+      return z;
+    };
+    double tip = 0.0;
+    long samples = 0;
+    for (long k = 0; k * st.dt < 12.0 * period; ++k) {
+      solver.step();
+      if (k * st.dt >= 8.0 * period) {
+        tip += tip_now();
+        ++samples;
+      }
+    }
+    tip /= static_cast<double>(samples);
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) vmax = std::max(vmax, norm(P.v[i]));
+    bonds->reduce(MPI_COMM_SELF);
+    INFO((rotation ? "rotation on" : "rotation off (the thesis)")
+         << ": tip deflection " << -tip * 1e6 << " um, expected " << expected_tip * 1e6
+         << " um (continuum bending " << bending * 1e6 << ", shear " << shear * 1e6
+         << ", discrete shear " << shear_discrete * 1e6 << "; L = " << len * 1e3
+         << " mm), largest speed " << vmax << " m/s");
+    CHECK(bonds->counts().broken_tension + bonds->counts().broken_shear == 0);
+    // The shear beam against its exact discrete sum: 1 %. The bending beam against the
+    // continuum: 20 layers make a discrete beam, whose corrections go as 1/N = 5 % (rigid
+    // layers joined by bending springs would deflect 6.7 % more than the continuum): 5 %.
+    CHECK(-tip == Approx(expected_tip).epsilon(rotation ? 0.05 : 0.01));
+  }
 }
