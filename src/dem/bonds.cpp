@@ -3,6 +3,7 @@
 #include "dem/contact/linear_normal.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -38,7 +39,11 @@ void BondSet::index(const ParticleStore& p) {
 }
 
 void BondSet::sort_unique() {
-  std::sort(bonds_.begin(), bonds_.end(), key_less);
+  // Bonds that arrived (migration, a checkpoint read or written) join; where this rank holds
+  // the bond already, the copies are equal and one is kept.
+  bonds_.insert(bonds_.end(), incoming_.begin(), incoming_.end());
+  incoming_.clear();
+  std::stable_sort(bonds_.begin(), bonds_.end(), key_less);
   bonds_.erase(
       std::unique(bonds_.begin(), bonds_.end(),
                   [](const Bond& a, const Bond& b) { return a.lo == b.lo && a.hi == b.hi; }),
@@ -135,7 +140,7 @@ long BondSet::bond(const ParticleStore& p, double distance_ratio) {
 
 void BondSet::on_rebuild(const ParticleStore& p) {
   index(p);
-  sort_unique(); // bonds that arrived with migrants
+  sort_unique(); // with the bonds that arrived with migrants
   // Keep only the bonds with an owned end here.
   bonds_.erase(std::remove_if(bonds_.begin(), bonds_.end(),
                               [&](const Bond& b) {
@@ -149,6 +154,7 @@ void BondSet::on_rebuild(const ParticleStore& p) {
 
 void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*owned*/, double dt) {
   if (p.size() != indexed_size_) index(p);
+  if (!incoming_.empty()) sort_unique(); // e.g. put back after a checkpoint was written
   bool any_broken = false;
   for (Bond& b : bonds_) {
     const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
@@ -162,7 +168,7 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
                                     p.w[j], p.radius[i], p.radius[j]},
                                    dt);
     if (f.broken) {
-      if (owned_flag_[i]) ++(f.by_tension ? local_.broken_tension : local_.broken_shear);
+      if (owned_flag_[i]) ++broken_of_[b.lo][f.by_tension ? 0 : 1];
       b.lo = -1; // removed below
       any_broken = true;
       continue;
@@ -183,32 +189,65 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
 }
 
 void BondSet::reduce(MPI_Comm comm) {
-  long intact = 0;
-  for (const Bond& b : bonds_) {
-    const auto a = slot_.find(b.lo);
-    if (a != slot_.end() && owned_flag_[a->second]) ++intact;
-  }
-  long v[3] = {intact, local_.broken_tension, local_.broken_shear};
+  if (!incoming_.empty()) sort_unique();
+  long v[3] = {0, 0, 0};
+  auto owned_here = [&](std::int64_t gid) {
+    const auto a = slot_.find(gid);
+    return a != slot_.end() && owned_flag_[a->second];
+  };
+  for (const Bond& b : bonds_) v[0] += owned_here(b.lo);
+  for (const auto& [gid, n] : broken_of_)
+    if (owned_here(gid)) {
+      v[1] += n[0];
+      v[2] += n[1];
+    }
   MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_LONG, MPI_SUM, comm);
   counts_ = {v[0], v[1], v[2]};
 }
 
+// A particle's words: its break counts as a bond's lower end (tension, shear), then its bonds,
+// kWords each.
 void BondSet::take_particle_state(const std::unordered_set<std::int64_t>& leaving,
                                   std::unordered_map<std::int64_t, std::vector<double>>& out) {
+  if (!incoming_.empty()) sort_unique(); // bonds put here since (a restart) leave too
+  auto words_of = [&](std::int64_t g) -> std::vector<double>& {
+    auto [it, fresh] = out.try_emplace(g);
+    if (fresh) {
+      const auto c = broken_of_.find(g);
+      it->second = {c == broken_of_.end() ? 0.0 : static_cast<double>(c->second[0]),
+                    c == broken_of_.end() ? 0.0 : static_cast<double>(c->second[1])};
+    }
+    return it->second;
+  };
   // The bonds go with the particle; this rank's copy stays until on_rebuild() finds no owned
-  // end for it here.
+  // end for it here. The counts go (and come back if the particle stays: a checkpoint).
   for (const Bond& b : bonds_)
     for (const std::int64_t g : {b.lo, b.hi})
       if (leaving.count(g)) {
-        std::vector<double>& w = out[g];
         const BondState& s = b.state;
-        w.insert(w.end(), {static_cast<double>(b.lo), static_cast<double>(b.hi), s.length0,
-                           s.stiffness, s.strength, s.damping, s.shear.x, s.shear.y, s.shear.z});
+        words_of(g).insert(words_of(g).end(),
+                           {static_cast<double>(b.lo), static_cast<double>(b.hi), s.length0,
+                            s.stiffness, s.strength, s.damping, s.shear.x, s.shear.y, s.shear.z});
       }
+  for (auto it = broken_of_.begin(); it != broken_of_.end();)
+    if (leaving.count(it->first)) {
+      words_of(it->first);
+      it = broken_of_.erase(it);
+    } else {
+      ++it;
+    }
 }
 
-void BondSet::put_particle_state(std::int64_t /*gid*/, std::span<const double> words) {
-  for (std::size_t k = 0; k + kWords <= words.size(); k += kWords) {
+void BondSet::put_particle_state(std::int64_t gid, std::span<const double> words) {
+  if (words.size() < 2 || (words.size() - 2) % kWords != 0)
+    throw std::runtime_error("bond state of particle " + std::to_string(gid) + ": " +
+                             std::to_string(words.size()) + " words do not make whole records");
+  if (words[0] != 0.0 || words[1] != 0.0) {
+    auto& n = broken_of_[gid];
+    n[0] += static_cast<long>(words[0]);
+    n[1] += static_cast<long>(words[1]);
+  }
+  for (std::size_t k = 2; k + kWords <= words.size(); k += kWords) {
     Bond b;
     b.lo = static_cast<std::int64_t>(words[k]);
     b.hi = static_cast<std::int64_t>(words[k + 1]);
@@ -217,7 +256,7 @@ void BondSet::put_particle_state(std::int64_t /*gid*/, std::span<const double> w
                words[k + 4],
                words[k + 5],
                {words[k + 6], words[k + 7], words[k + 8]}};
-    bonds_.push_back(b); // duplicates of bonds already here go in on_rebuild()'s sort_unique()
+    incoming_.push_back(b); // merged before the next use (a copy may already be here)
   }
 }
 

@@ -8,6 +8,7 @@
 #include "dem/force_contributor.hpp"
 #include "dem/materials.hpp"
 
+#include <array>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -62,9 +63,12 @@ private:
   MaterialTable materials_;
   BondParams params_;
   std::vector<Bond> bonds_;
+  std::vector<Bond> incoming_; // from put_particle_state(), merged by sort_unique()
   std::unordered_map<std::int64_t, std::int32_t> slot_; // gid -> index, the owned copy first
   std::vector<char> owned_flag_;                        // per index of the last index()
-  BondCounts local_, counts_;
+  // Bonds broken, counted at their lower-gid particle (tension, shear): they travel with it.
+  std::unordered_map<std::int64_t, std::array<long, 2>> broken_of_;
+  BondCounts counts_;
   std::size_t indexed_size_ = 0;
 };
 

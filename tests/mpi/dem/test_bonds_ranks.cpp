@@ -6,7 +6,9 @@
 #include "dem/solver.hpp"
 #include "dem_case.hpp"
 #include "ensure_mpi.hpp"
+#include "io/checkpoint.hpp"
 #include "pstac_catch.hpp"
+#include "scratch_dir.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -41,7 +43,8 @@ struct Bonded {
   BondSet* bonds = nullptr;
 };
 
-Bonded build(MPI_Comm comm) {
+// The solver with an empty bond set (what a restart starts from).
+Bonded make_solver(MPI_Comm comm) {
   Domain d;
   d.lo = {-1e-3, 0, -1e-3};
   d.hi = {kNx * kSpacing + 1e-3, kNy * kSpacing, kNz * kSpacing + 1e-3};
@@ -58,6 +61,12 @@ Bonded build(MPI_Comm comm) {
   auto set = std::make_unique<BondSet>(d, rock(), bp);
   b.bonds = set.get();
   b.solver->add_contributor(std::move(set));
+  return b;
+}
+
+// The block, bonded and set moving.
+Bonded build(MPI_Comm comm) {
+  Bonded b = make_solver(comm);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   if (rank == 0)
@@ -115,4 +124,59 @@ TEST_CASE("bonds break alike on any rank count and migrate with their grains",
     std::printf("bonds, %d ranks: %ld formed, %ld intact, %ld broken in tension, %ld in shear; "
                 "%ld grains differ in bits\n",
                 world_size(), formed, b.intact, b.broken_tension, b.broken_shear, differ);
+}
+
+TEST_CASE("bonds survive a checkpoint and a restart on another rank count",
+          "[mpi][dem][bonds][checkpoint]") {
+  ensure_mpi();
+  // The block is torn by step 1200: the break counts travel in the checkpoint too.
+  const int before = 1200, after = 1800;
+  const std::string folder = "bonds_np" + std::to_string(world_size());
+  const auto dir = world_rank() == 0 ? scratch_dir("mpi_dem", folder)
+                                     : std::filesystem::path(PSTAC_BINARY_DIR) / "test_output" /
+                                           "mpi_dem" / folder;
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto path = dir / "bonded.h5";
+  Bonded ref = build(MPI_COMM_SELF);
+  for (int k = 0; k < before; ++k) ref.solver->step();
+  MPI_Comm writer;
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank() == 0 ? 0 : MPI_UNDEFINED, 0, &writer);
+  if (world_rank() == 0) {
+    Bonded w = build(writer);
+    for (int k = 0; k < before; ++k) w.solver->step();
+    io::write_checkpoint(*w.solver, path);
+    // Writing takes every particle's bonds and puts them back: the run goes on unchanged.
+    for (int k = 0; k < 10; ++k) w.solver->step();
+    Bonded twin = build(MPI_COMM_SELF);
+    for (int k = 0; k < before + 10; ++k) twin.solver->step();
+    CHECK(compare(*w.solver, *twin.solver).differ == 0);
+    MPI_Comm_free(&writer);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  Bonded par = make_solver(MPI_COMM_WORLD);
+  io::read_checkpoint(*par.solver, path);
+  ref.bonds->reduce(MPI_COMM_SELF);
+  par.bonds->reduce(MPI_COMM_WORLD);
+  CHECK(par.bonds->counts().intact == ref.bonds->counts().intact);
+  for (int k = 0; k < after; ++k) {
+    ref.solver->step();
+    par.solver->step();
+  }
+  ref.bonds->reduce(MPI_COMM_SELF);
+  par.bonds->reduce(MPI_COMM_WORLD);
+  const BondCounts a = ref.bonds->counts(), b = par.bonds->counts();
+  CHECK(a.broken_tension + a.broken_shear > 0);
+  CHECK(b.intact == a.intact);
+  CHECK(b.broken_tension == a.broken_tension);
+  CHECK(b.broken_shear == a.broken_shear);
+  const Comparison cmp = compare(*par.solver, *ref.solver);
+  CHECK(summed(*par.solver, cmp.missing) == 0);
+  const long differ = summed(*par.solver, cmp.differ);
+  if (world_rank() == 0)
+    std::printf("bonds restarted on %d ranks: %ld intact, %ld broken in tension, %ld in shear "
+                "(reference %ld, %ld, %ld); max |dx|/L %.3g, %ld grains differ in bits\n",
+                world_size(), b.intact, b.broken_tension, b.broken_shear, a.intact,
+                a.broken_tension, a.broken_shear, cmp.max_dx, differ);
+  // As the other checkpoint test: a restart adds a rebuild; round-off is what is promised.
+  CHECK(cmp.max_dx <= 1e-9);
 }
