@@ -141,15 +141,35 @@ long BondSet::bond(const ParticleStore& p, double distance_ratio) {
 void BondSet::on_rebuild(const ParticleStore& p) {
   index(p);
   sort_unique(); // with the bonds that arrived with migrants
-  // Keep only the bonds with an owned end here.
+  // Keep only the bonds with an owned end here and both ends still in the run: a partner
+  // within bonding reach is always within the ghost layer, so one not found anywhere has left
+  // the domain (lost), and its bonds go with it.
   bonds_.erase(std::remove_if(bonds_.begin(), bonds_.end(),
                               [&](const Bond& b) {
                                 const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
-                                const bool lo_owned = a != slot_.end() && owned_flag_[a->second];
-                                const bool hi_owned = c != slot_.end() && owned_flag_[c->second];
-                                return !lo_owned && !hi_owned;
+                                if (a == slot_.end() || c == slot_.end()) return true;
+                                return !owned_flag_[a->second] && !owned_flag_[c->second];
                               }),
                bonds_.end());
+  // The break counts of a lost particle pass to this rank's lowest-gid owned particle, so the
+  // totals stay (and travel in checkpoints); with no owned particle here they stay on the rank.
+  std::int64_t carrier = -1;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (owned_flag_[i] && (carrier < 0 || p.gid[i] < carrier)) carrier = p.gid[i];
+  std::array<long, 2> orphaned{0, 0};
+  for (auto it = broken_of_.begin(); it != broken_of_.end();)
+    if (!slot_.count(it->first)) {
+      orphaned[0] += it->second[0];
+      orphaned[1] += it->second[1];
+      it = broken_of_.erase(it);
+    } else {
+      ++it;
+    }
+  if (orphaned[0] || orphaned[1]) {
+    auto& n = carrier >= 0 ? broken_of_[carrier] : broken_orphan_;
+    n[0] += orphaned[0];
+    n[1] += orphaned[1];
+  }
 }
 
 void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*owned*/, double dt) {
@@ -158,10 +178,15 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
   bool any_broken = false;
   for (Bond& b : bonds_) {
     const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
-    if (a == slot_.end() || c == slot_.end())
-      throw std::runtime_error("bond " + std::to_string(b.lo) + "-" + std::to_string(b.hi) +
-                               ": a particle is beyond this rank's ghosts (it moved further "
-                               "than a bond can stretch)");
+    if (a == slot_.end() || c == slot_.end()) {
+      const auto& known = a == slot_.end() ? c : a;
+      throw std::runtime_error(
+          "bond " + std::to_string(b.lo) + "-" + std::to_string(b.hi) + ": particle " +
+          std::to_string(a == slot_.end() ? b.lo : b.hi) + " is beyond this rank's ghosts (its " +
+          "partner, " + (owned_flag_[known->second] ? "owned" : "a ghost") + " here, at " +
+          std::to_string(p.x[known->second].x) + ", " + std::to_string(p.x[known->second].y) +
+          ", " + std::to_string(p.x[known->second].z) + ")");
+    }
     const std::int32_t i = a->second, j = c->second;
     const BondForce f = bond_force(b.state,
                                    {domain_.displacement(p.x[i], p.x[j]), p.v[i] - p.v[j], p.w[i],
@@ -201,6 +226,8 @@ void BondSet::reduce(MPI_Comm comm) {
       v[1] += n[0];
       v[2] += n[1];
     }
+  v[1] += broken_orphan_[0];
+  v[2] += broken_orphan_[1];
   MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_LONG, MPI_SUM, comm);
   counts_ = {v[0], v[1], v[2]};
 }

@@ -68,6 +68,7 @@ private:
   std::vector<char> owned_flag_;                        // per index of the last index()
   // Bonds broken, counted at their lower-gid particle (tension, shear): they travel with it.
   std::unordered_map<std::int64_t, std::array<long, 2>> broken_of_;
+  std::array<long, 2> broken_orphan_{0, 0}; // of lost particles, on a rank with none owned
   BondCounts counts_;
   std::size_t indexed_size_ = 0;
 };

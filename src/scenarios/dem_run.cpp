@@ -114,7 +114,10 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
     if (device)
       device->step(n);
     else
-      for (long k = 0; k < n; ++k) solver.step();
+      for (long k = 0; k < n; ++k) {
+        solver.step();
+        bond_if_due(setup.bonds, solver, root && !ctx.quiet);
+      }
     if (after_step) after_step();
   };
   advance(1); // the first step builds lists and forces
@@ -161,6 +164,15 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   // checkpoint after it restarts those at zero).
   if (device) device->hand_back(solver);
   io::write_checkpoint(solver, checkpoint);
+  if (dem::BondSet* b = bond_set(solver)) {
+    b->reduce(ctx.comm);
+    summary.set("bonds.intact", b->counts().intact);
+    summary.set("bonds.broken_tension", b->counts().broken_tension);
+    summary.set("bonds.broken_shear", b->counts().broken_shear);
+    if (root && !ctx.quiet)
+      std::printf("pstac: bonds: %ld intact, %ld broken in tension, %ld in shear\n",
+                  b->counts().intact, b->counts().broken_tension, b->counts().broken_shear);
+  }
   for (const auto& ins : solver.inserters()) {
     summary.set("insert." + ins.spec().name + ".inserted", ins.inserted());
     summary.set("insert." + ins.spec().name + ".shortfall", ins.shortfall());

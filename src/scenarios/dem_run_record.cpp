@@ -33,7 +33,7 @@ namespace {
 // Columns of timeseries.csv: totals, then the force of every wall and the force and torque of
 // every mesh body.
 std::vector<io::Column> timeseries_columns(const config::Config& cfg,
-                                           const std::vector<mesh::MeshBody*>& meshes) {
+                                           const std::vector<mesh::MeshBody*>& meshes, bool bonds) {
   std::vector<io::Column> cols = {{"time", "s"},           {"particles", ""},
                                   {"kinetic_energy", "J"}, {"rotational_energy", "J"},
                                   {"max_speed", "m/s"},    {"lost", ""}};
@@ -45,6 +45,9 @@ std::vector<io::Column> timeseries_columns(const config::Config& cfg,
   for (const mesh::MeshBody* m : meshes)
     for (const char* c : {"fx", "fy", "fz", "tx", "ty", "tz"})
       cols.push_back({"mesh_" + m->name() + "_" + c, c[0] == 'f' ? "N" : "N m"});
+  if (bonds)
+    for (const char* c : {"bonds_intact", "bonds_broken_tension", "bonds_broken_shear"})
+      cols.push_back({c, ""});
   return cols;
 }
 
@@ -59,10 +62,10 @@ int rank_of(MPI_Comm comm) {
 RunRecorder::RunRecorder(const config::Config& cfg, const io::RunDirectory& dir,
                          dem::Solver& solver, MPI_Comm comm)
     : comm_(comm), root_(rank_of(comm) == 0), meshes_(mesh::mesh_bodies(solver)),
-      snapshots_(dir, comm) {
+      bonds_(bond_set(solver)), snapshots_(dir, comm) {
   if (root_)
-    series_ = std::make_unique<io::TimeSeriesWriter>(dir.timeseries_csv(),
-                                                     timeseries_columns(cfg, meshes_));
+    series_ = std::make_unique<io::TimeSeriesWriter>(
+        dir.timeseries_csv(), timeseries_columns(cfg, meshes_, bonds_ != nullptr));
 }
 
 void RunRecorder::sample(const RunState& state) {
@@ -70,6 +73,7 @@ void RunRecorder::sample(const RunState& state) {
   const double vmax = state.max_speed();
   const auto wf = state.wall_forces();
   for (mesh::MeshBody* m : meshes_) m->reduce(comm_);
+  if (bonds_) bonds_->reduce(comm_);
   if (!root_) return;
   std::vector<double> row = {state.solver().time,
                              static_cast<double>(state.count()),
@@ -81,6 +85,11 @@ void RunRecorder::sample(const RunState& state) {
   for (const mesh::MeshBody* m : meshes_) {
     const Vec3 &f = m->force(), &t = m->torque();
     row.insert(row.end(), {f.x, f.y, f.z, t.x, t.y, t.z});
+  }
+  if (bonds_) {
+    const dem::BondCounts& b = bonds_->counts();
+    row.insert(row.end(), {static_cast<double>(b.intact), static_cast<double>(b.broken_tension),
+                           static_cast<double>(b.broken_shear)});
   }
   series_->append(row);
 }

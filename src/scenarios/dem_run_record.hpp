@@ -60,6 +60,7 @@ private:
   MPI_Comm comm_;
   bool root_ = false;
   std::vector<mesh::MeshBody*> meshes_;
+  dem::BondSet* bonds_ = nullptr; // the run's bonds, if any
   std::unique_ptr<io::TimeSeriesWriter> series_;
   io::SnapshotWriter snapshots_;
 };

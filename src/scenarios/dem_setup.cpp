@@ -109,6 +109,8 @@ void add_dem_schema(config::Schema& schema) {
       key("omega", Type::Real, Dim::AngularVelocity, "0", "Spin about the axis (cylinders)."),
   };
 
+  add_bond_schema(schema);
+
   auto& ins = schema.section("insert");
   ins.family = true;
   ins.help = "Particle insertion: [insert.NAME] fills a region by lattice, random packing or "
@@ -408,6 +410,7 @@ DemSetup build_dem_here(const config::Config& cfg, MPI_Comm comm,
   out.solver = std::make_unique<dem::Solver>(comm, domain, std::move(mats), std::move(walls), st);
   for (auto& s : specs) out.solver->add_inserter(std::move(s));
   mesh::build_mesh_bodies(cfg, *out.solver);
+  out.bonds = build_bonds(cfg, *out.solver, out.backend);
   return out;
 }
 

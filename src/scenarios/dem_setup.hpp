@@ -4,6 +4,7 @@
 #include "core/config/config.hpp"
 #include "core/config/schema.hpp"
 #include "dem/solver.hpp"
+#include "scenarios/bond_setup.hpp"
 
 #include <memory>
 #include <mpi.h>
@@ -11,8 +12,8 @@
 
 namespace pstac::scenarios {
 
-// Adds [simulation], [domain], [material.*], [contact.*.*], [wall.*], [insert.*] and
-// [output] to a schema.
+// Adds [simulation], [domain], [material.*], [contact.*.*], [wall.*], [insert.*], [bonds]
+// and [output] to a schema.
 void add_dem_schema(config::Schema& schema);
 // For scenarios whose phases set the run length: [simulation] duration becomes optional
 // (default 0) with the scenario's own `help`.
@@ -23,6 +24,7 @@ struct DemSetup {
   double collision_time = 0.0; // of the stiffest, lightest pair (s)
   double duration = 0.0;       // simulated time to run (s)
   std::string backend = "cpu"; // [simulation] backend: auto, cpu or cuda
+  BondSchedule bonds;          // [bonds]: the bond set and when to bond
 };
 
 // Builds the solver from a validated config; the time step is the collision time of the

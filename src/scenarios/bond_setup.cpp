@@ -1,0 +1,86 @@
+#include "scenarios/bond_setup.hpp"
+
+#include "core/config/schema_keys.hpp"
+#include "core/error.hpp"
+
+#include <cstdio>
+#include <fmt/format.h>
+#include <memory>
+
+namespace pstac::scenarios {
+
+using config::Dim;
+using config::Type;
+
+void add_bond_schema(config::Schema& schema) {
+  auto& b = schema.section("bonds");
+  b.help = "Bonded-particle model (thesis eqs. 10.1-10.6): at `time` every grain is bonded to "
+           "the grains within distance_ratio (r_i + r_j) of it; bonds carry normal and shear "
+           "springs of K_bond = stiffness_factor Kn and break for good at their strength "
+           "strength_factor K_bond Delta_max (phi / d0).";
+  b.keys = {
+      config::key("enabled", Type::Bool, Dim::None, "false", "Bond the grains."),
+      config::key("time", Type::Real, Dim::Time, "0",
+                  "When to bond (the end of the first step reaching it), e.g. once settled.", 0.0),
+      config::key("distance_ratio", Type::Real, Dim::None, "1.1",
+                  "Bonding reach: centre distance over r_i + r_j (>= 1, at most 1 + [simulation] "
+                  "skin).",
+                  1.0, 10.0),
+      config::key("stiffness_factor", Type::Real, Dim::None, "0.8",
+                  "gamma of eq. 10.1 (table 10.1: 0.8).", 1e-9, 1e6),
+      config::key("strength_factor", Type::Real, Dim::None, "20",
+                  "lambda of eq. 10.4 (table 10.1: 20).", 0.0, 1e9),
+      config::key("damping_ratio", Type::Real, Dim::None, "0",
+                  "Dashpot on the bond's normal and shear rates (0: undamped, the thesis).", 0.0,
+                  10.0),
+  };
+}
+
+BondSchedule build_bonds(const config::Config& cfg, dem::Solver& solver, std::string& backend) {
+  BondSchedule s;
+  if (!cfg.boolean("bonds", "enabled")) return s;
+  if (backend == "cuda" || backend == "cuda-decomposed")
+    throw InputError(cfg.where("simulation", "backend") + ": [bonds] run on the CPU backend "
+                                                          "only so far (backend = cpu or auto)");
+  backend = "cpu";
+  s.time = cfg.real("bonds", "time");
+  s.distance_ratio = cfg.real("bonds", "distance_ratio");
+  // Bond partners must be in the neighbour reach, which is what the ghost layer holds.
+  const double skin_fraction = cfg.real("simulation", "skin");
+  if (s.distance_ratio > 1.0 + skin_fraction)
+    throw InputError(fmt::format("{}: {} reaches beyond the neighbour cut-off (1 + [simulation] "
+                                 "skin = {}): raise the skin or lower the ratio",
+                                 cfg.where("bonds", "distance_ratio"), s.distance_ratio,
+                                 1.0 + skin_fraction));
+  dem::BondParams p;
+  p.stiffness_factor = cfg.real("bonds", "stiffness_factor");
+  p.strength_factor = cfg.real("bonds", "strength_factor");
+  p.damping_ratio = cfg.real("bonds", "damping_ratio");
+  auto set = std::make_unique<dem::BondSet>(solver.domain(), solver.materials(), p);
+  s.set = set.get();
+  solver.add_contributor(std::move(set));
+  s.pending = true;
+  return s;
+}
+
+void bond_if_due(BondSchedule& s, dem::Solver& solver, bool print) {
+  if (!s.pending) return;
+  const double dt = solver.settings().dt;
+  if (solver.time + 0.5 * dt < s.time) return;
+  s.pending = false;
+  // A restart past the bonding time: the checkpoint brought the bonds.
+  if (solver.time - dt > s.time + 0.5 * dt) return;
+  s.set->bond(solver.particles, s.distance_ratio);
+  s.set->reduce(solver.comm());
+  if (print)
+    std::printf("pstac: bonded %ld pairs of grains at t = %.6g s\n", s.set->counts().intact,
+                solver.time);
+}
+
+dem::BondSet* bond_set(const dem::Solver& solver) {
+  for (const auto& c : solver.contributors())
+    if (auto* b = dynamic_cast<dem::BondSet*>(c.get())) return b;
+  return nullptr;
+}
+
+} // namespace pstac::scenarios
