@@ -213,6 +213,18 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
         bonds_.end());
 }
 
+void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) {
+  if (p.size() != indexed_size_) index(p);
+  if (!incoming_.empty()) sort_unique();
+  for (const Bond& b : bonds_) {
+    const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
+    if (a == slot_.end() || c == slot_.end() || !owned_flag_[a->second]) continue;
+    const Vec3& xa = p.x[a->second];
+    const Vec3 xb = xa - domain_.displacement(xa, p.x[c->second]);
+    xyz.insert(xyz.end(), {xa.x, xa.y, xa.z, xb.x, xb.y, xb.z});
+  }
+}
+
 void BondSet::reduce(MPI_Comm comm) {
   if (!incoming_.empty()) sort_unique();
   long v[3] = {0, 0, 0};

@@ -52,6 +52,10 @@ public:
 
   // Totals over the ranks, as of the last reduce().
   const BondCounts& counts() const { return counts_; }
+  // Appends the end points (6 numbers) of each bond whose lower-gid grain is owned here: its
+  // centre and the partner's nearest image, so a bond across a periodic side is drawn at its
+  // lower end. For snapshots (bonds as lines in ParaView).
+  void segments(const ParticleStore& p, std::vector<double>& xyz);
   // The bonds this rank holds, in (lo, hi) order (for output and tests).
   const std::vector<Bond>& bonds() const { return bonds_; }
 

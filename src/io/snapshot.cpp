@@ -72,17 +72,20 @@ void write_particle_file(const fs::path& path, const std::vector<ParticleColumn>
   h5::close_file(file, path);
 }
 
-void write_mesh_file(const fs::path& path, const std::vector<Vec3>& vertices,
-                     const std::vector<std::array<int, 3>>& triangles, long step, double time) {
+// Vertices and cells of K corners (triangles or segments) under `cells_name`.
+template <std::size_t K>
+void write_cells_file(const fs::path& path, const std::vector<Vec3>& vertices,
+                      const std::vector<std::array<int, K>>& cells, const char* cells_name,
+                      long step, double time) {
   std::vector<double> xyz;
   xyz.reserve(3 * vertices.size());
   for (const Vec3& v : vertices) xyz.insert(xyz.end(), {v.x, v.y, v.z});
   std::vector<std::int32_t> corners;
-  corners.reserve(3 * triangles.size());
-  for (const auto& t : triangles) {
+  corners.reserve(K * cells.size());
+  for (const auto& t : cells) {
     for (int c : t) {
       if (c < 0 || static_cast<std::size_t>(c) >= vertices.size()) {
-        throw RunError(fmt::format("mesh {}: triangle corner {} is not one of its {} vertices",
+        throw RunError(fmt::format("mesh {}: cell corner {} is not one of its {} vertices",
                                    path.string(), c, vertices.size()));
       }
       corners.push_back(c);
@@ -92,9 +95,9 @@ void write_mesh_file(const fs::path& path, const std::vector<Vec3>& vertices,
   H5Handle v = h5::create_dataset(file.get(), std::string("/") + layout::kMeshVertices,
                                   H5T_IEEE_F64LE, vertices.size(), 3);
   h5::write_rows(v.get(), H5T_NATIVE_DOUBLE, xyz.data(), 0, vertices.size(), 3, false);
-  H5Handle t = h5::create_dataset(file.get(), std::string("/") + layout::kMeshTriangles,
-                                  H5T_STD_I32LE, triangles.size(), 3);
-  h5::write_rows(t.get(), H5T_NATIVE_INT32, corners.data(), 0, triangles.size(), 3, false);
+  H5Handle t =
+      h5::create_dataset(file.get(), std::string("/") + cells_name, H5T_STD_I32LE, cells.size(), K);
+  h5::write_rows(t.get(), H5T_NATIVE_INT32, corners.data(), 0, cells.size(), K, false);
   v.close();
   t.close();
   h5::write_attribute(file.get(), layout::kTimeAttribute, time);
@@ -209,9 +212,33 @@ void SnapshotWriter::write_mesh(const std::string& name, const std::vector<Vec3>
     const fs::path final_path = run_.snapshots_dir() / file;
     const fs::path tmp = temp_path_for(final_path);
     try {
-      write_mesh_file(tmp, vertices, triangles, step, time);
+      write_cells_file(tmp, vertices, triangles, layout::kMeshTriangles, step, time);
       commit_file(tmp, final_path);
-      record(meshes_[name], {step, time, "snapshots/" + file, vertices.size(), triangles.size()});
+      record(meshes_[name],
+             {step, time, "snapshots/" + file, vertices.size(), triangles.size(), false});
+      write_mesh_index(name);
+    } catch (const RunError& e) {
+      remove_quietly(tmp);
+      error = e.what();
+    }
+  }
+  throw_if_root_failed(error, comm_);
+}
+
+void SnapshotWriter::write_lines(const std::string& name, const std::vector<Vec3>& vertices,
+                                 const std::vector<std::array<int, 2>>& segments, long step,
+                                 double time) {
+  if (step < 0) throw std::invalid_argument(fmt::format("snapshot step {} is negative", step));
+  std::string error;
+  if (rank_ == 0) {
+    const std::string file = layout::mesh_file_name(name, step);
+    const fs::path final_path = run_.snapshots_dir() / file;
+    const fs::path tmp = temp_path_for(final_path);
+    try {
+      write_cells_file(tmp, vertices, segments, layout::kMeshSegments, step, time);
+      commit_file(tmp, final_path);
+      record(meshes_[name],
+             {step, time, "snapshots/" + file, vertices.size(), segments.size(), true});
       write_mesh_index(name);
     } catch (const RunError& e) {
       remove_quietly(tmp);
@@ -230,7 +257,8 @@ void SnapshotWriter::write_particle_index() const {
 void SnapshotWriter::write_mesh_index(const std::string& name) const {
   std::vector<XdmfGrid> grids;
   for (const Entry& e : meshes_.at(name)) {
-    grids.push_back(mesh_grid(e.file, e.count, e.cells, e.step, e.time));
+    grids.push_back(e.lines ? lines_grid(e.file, e.count, e.cells, e.step, e.time)
+                            : mesh_grid(e.file, e.count, e.cells, e.step, e.time));
   }
   write_text_atomic(run_.mesh_xdmf(name), temporal_collection_xml("mesh_" + name, grids));
 }

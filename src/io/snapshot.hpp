@@ -38,6 +38,11 @@ public:
   void write_mesh(const std::string& name, const std::vector<Vec3>& vertices,
                   const std::vector<std::array<int, 3>>& triangles, long step, double time);
 
+  // Writes snapshots/mesh_<name>_<step>.h5 and mesh_<name>.xdmf with line segments (pairs of
+  // vertex indices), e.g. the bonds between grains; from rank 0, which holds them all.
+  void write_lines(const std::string& name, const std::vector<Vec3>& vertices,
+                   const std::vector<std::array<int, 2>>& segments, long step, double time);
+
   bool collective() const { return collective_; } // true: parallel HDF5 writes
 
 private:
@@ -46,6 +51,7 @@ private:
     double time;
     std::string file; // relative to the run directory
     std::uint64_t count, cells;
+    bool lines = false; // segments, not triangles
   };
   static void record(std::vector<Entry>& entries, Entry e);
   void write_particle_index() const;

@@ -35,6 +35,7 @@ inline constexpr const char* kConnectivity = "connectivity";
 
 inline constexpr const char* kMeshVertices = "vertices";   // M × 3 float64
 inline constexpr const char* kMeshTriangles = "triangles"; // K × 3 int32, 0-based
+inline constexpr const char* kMeshSegments = "segments";   // K × 2 int32, 0-based (line sets)
 
 // Root-group attributes of every snapshot file.
 inline constexpr const char* kTimeAttribute = "time"; // float64, s

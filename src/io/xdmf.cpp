@@ -48,7 +48,9 @@ void grid(std::string& out, const XdmfGrid& g) {
   if (g.connectivity) {
     fmt::format_to(o, "        <Topology TopologyType=\"{}\" NumberOfElements=\"{}\"{}>\n",
                    g.topology, g.elements,
-                   g.topology == "Polyvertex" ? " NodesPerElement=\"1\"" : "");
+                   g.topology == "Polyvertex" ? " NodesPerElement=\"1\""
+                   : g.topology == "Polyline" ? " NodesPerElement=\"2\""
+                                              : "");
     data_item(out, *g.connectivity, "          ");
     out += "        </Topology>\n";
   } else {
@@ -126,6 +128,19 @@ XdmfGrid mesh_grid(const std::string& h5_file, std::uint64_t vertices, std::uint
   g.topology = "Triangle";
   g.elements = triangles;
   g.connectivity = item(h5_file, snapshot_layout::kMeshTriangles, triangles, 3, Kind::i32);
+  g.geometry = item(h5_file, snapshot_layout::kMeshVertices, vertices, 3, Kind::f64);
+  return g;
+}
+
+XdmfGrid lines_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t segments,
+                    long step, double time) {
+  using snapshot_layout::Kind;
+  XdmfGrid g;
+  g.name = "lines_" + snapshot_layout::step_digits(step);
+  g.time = time;
+  g.topology = "Polyline";
+  g.elements = segments;
+  g.connectivity = item(h5_file, snapshot_layout::kMeshSegments, segments, 2, Kind::i32);
   g.geometry = item(h5_file, snapshot_layout::kMeshVertices, vertices, 3, Kind::f64);
   return g;
 }

@@ -26,7 +26,7 @@ struct XdmfAttribute {
 struct XdmfGrid {
   std::string name;
   double time = 0.0;
-  std::string topology;                 // "Polyvertex" or "Triangle"
+  std::string topology;                 // "Polyvertex", "Triangle" or "Polyline" (segments)
   std::uint64_t elements = 0;           // points for Polyvertex, triangles for Triangle
   std::optional<XdmfData> connectivity; // point indices per element (K × 3 for Triangle)
   XdmfData geometry;                    // XYZ
@@ -40,5 +40,8 @@ std::string temporal_collection_xml(const std::string& name, std::span<const Xdm
 XdmfGrid particle_grid(const std::string& h5_file, std::uint64_t particles, long step, double time);
 XdmfGrid mesh_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t triangles,
                    long step, double time);
+// A set of line segments (e.g. the bonds between particles) in the same layout.
+XdmfGrid lines_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t segments,
+                    long step, double time);
 
 } // namespace pstac::io

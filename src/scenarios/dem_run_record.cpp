@@ -101,6 +101,36 @@ void RunRecorder::snapshot(const RunState& state) {
   for (const mesh::MeshBody* m : meshes_)
     snapshots_.write_mesh(m->name(), m->mesh().vertices(), m->mesh().triangles(), solver.steps,
                           solver.time);
+  if (bonds_) write_bond_lines(state);
+}
+
+// The intact bonds as line segments (mesh_bonds.xdmf): each rank's bonds of its owned grains,
+// gathered to rank 0 (bonds run on the CPU, so the solver's store is current).
+void RunRecorder::write_bond_lines(const RunState& state) {
+  const dem::Solver& solver = state.solver();
+  std::vector<double> mine;
+  bonds_->segments(solver.particles, mine);
+  int nranks = 1;
+  MPI_Comm_size(comm_, &nranks);
+  const int count = static_cast<int>(mine.size());
+  std::vector<int> counts(static_cast<std::size_t>(nranks)), offsets(counts.size(), 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<double> all;
+  if (root_) {
+    for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    all.resize(static_cast<std::size_t>(offsets.back() + counts.back()));
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, comm_);
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 2>> segments;
+  for (std::size_t k = 0; k + 6 <= all.size(); k += 6) {
+    const int v = static_cast<int>(vertices.size());
+    vertices.push_back({all[k], all[k + 1], all[k + 2]});
+    vertices.push_back({all[k + 3], all[k + 4], all[k + 5]});
+    segments.push_back({v, v + 1});
+  }
+  snapshots_.write_lines("bonds", vertices, segments, solver.steps, solver.time);
 }
 
 void RunRecorder::close() {

@@ -57,6 +57,8 @@ public:
   void close();
 
 private:
+  void write_bond_lines(const RunState& state);
+
   MPI_Comm comm_;
   bool root_ = false;
   std::vector<mesh::MeshBody*> meshes_;

@@ -26,6 +26,17 @@ ok1 = first > 10000 and broken > 0 and b1["intact"] + broken <= first
 print(("PASS" if ok1 else "FAIL") + f"  {first} bonds formed, {broken} broken at the impact ({b1['broken_tension']} in tension, {b1['broken_shear']} in shear), {b1['intact']} intact")
 ok2 = b1 == b2
 print(("PASS" if ok2 else "FAIL") + f"  1 and 2 ranks break the same bonds: {b1} / {b2}")
-raise SystemExit(0 if ok1 and ok2 else 1)
+# The bonds as lines for ParaView: the last snapshot holds one segment per intact bond, each
+# about a grain diameter (1.02 x 500 um, stretched or squeezed by less than a tenth) long.
+import glob, h5py, numpy as np, xml.etree.ElementTree as ET
+last = sorted(glob.glob("np2/snapshots/mesh_bonds_*.h5"))[-1]
+with h5py.File(last) as f:
+    v, seg = f["vertices"][:], f["segments"][:]
+length = np.linalg.norm(v[seg[:, 0]] - v[seg[:, 1]], axis=1)
+grids = ET.parse("np2/mesh_bonds.xdmf").getroot().iter("Grid")
+topo = [t.get("TopologyType") for t in ET.parse("np2/mesh_bonds.xdmf").getroot().iter("Topology")]
+ok3 = len(seg) == b2["intact"] and 0.9 * 510e-6 < length.min() and length.max() < 1.12 * 510e-6 and set(topo) == {"Polyline"}
+print(("PASS" if ok3 else "FAIL") + f"  {last}: {len(seg)} bond lines (intact {b2['intact']}), lengths {length.min() * 1e6:.0f}-{length.max() * 1e6:.0f} um, XDMF {set(topo)}")
+raise SystemExit(0 if ok1 and ok2 and ok3 else 1)
 PY
 exit $fail
