@@ -197,6 +197,20 @@ void SnapshotWriter::write(const dem::ParticleStore& p, std::size_t n_owned, lon
 void SnapshotWriter::write_mesh(const std::string& name, const std::vector<Vec3>& vertices,
                                 const std::vector<std::array<int, 3>>& triangles, long step,
                                 double time) {
+  write_cell_set(name, vertices, triangles, layout::kMeshTriangles, false, step, time);
+}
+
+void SnapshotWriter::write_lines(const std::string& name, const std::vector<Vec3>& vertices,
+                                 const std::vector<std::array<int, 2>>& segments, long step,
+                                 double time) {
+  write_cell_set(name, vertices, segments, layout::kMeshSegments, true, step, time);
+}
+
+// Both: rank 0 writes the file (atomically) and rewrites the series' XDMF index.
+template <std::size_t K>
+void SnapshotWriter::write_cell_set(const std::string& name, const std::vector<Vec3>& vertices,
+                                    const std::vector<std::array<int, K>>& cells,
+                                    const char* dataset, bool lines, long step, double time) {
   const bool good_name =
       !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c) {
         return std::isalnum(c) || c == '_' || c == '-';
@@ -212,33 +226,10 @@ void SnapshotWriter::write_mesh(const std::string& name, const std::vector<Vec3>
     const fs::path final_path = run_.snapshots_dir() / file;
     const fs::path tmp = temp_path_for(final_path);
     try {
-      write_cells_file(tmp, vertices, triangles, layout::kMeshTriangles, step, time);
+      write_cells_file(tmp, vertices, cells, dataset, step, time);
       commit_file(tmp, final_path);
       record(meshes_[name],
-             {step, time, "snapshots/" + file, vertices.size(), triangles.size(), false});
-      write_mesh_index(name);
-    } catch (const RunError& e) {
-      remove_quietly(tmp);
-      error = e.what();
-    }
-  }
-  throw_if_root_failed(error, comm_);
-}
-
-void SnapshotWriter::write_lines(const std::string& name, const std::vector<Vec3>& vertices,
-                                 const std::vector<std::array<int, 2>>& segments, long step,
-                                 double time) {
-  if (step < 0) throw std::invalid_argument(fmt::format("snapshot step {} is negative", step));
-  std::string error;
-  if (rank_ == 0) {
-    const std::string file = layout::mesh_file_name(name, step);
-    const fs::path final_path = run_.snapshots_dir() / file;
-    const fs::path tmp = temp_path_for(final_path);
-    try {
-      write_cells_file(tmp, vertices, segments, layout::kMeshSegments, step, time);
-      commit_file(tmp, final_path);
-      record(meshes_[name],
-             {step, time, "snapshots/" + file, vertices.size(), segments.size(), true});
+             {step, time, "snapshots/" + file, vertices.size(), cells.size(), lines});
       write_mesh_index(name);
     } catch (const RunError& e) {
       remove_quietly(tmp);

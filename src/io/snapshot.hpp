@@ -54,6 +54,10 @@ private:
     bool lines = false; // segments, not triangles
   };
   static void record(std::vector<Entry>& entries, Entry e);
+  template <std::size_t K>
+  void write_cell_set(const std::string& name, const std::vector<Vec3>& vertices,
+                      const std::vector<std::array<int, K>>& cells, const char* dataset, bool lines,
+                      long step, double time);
   void write_particle_index() const;
   void write_mesh_index(const std::string& name) const;
 

@@ -119,30 +119,35 @@ XdmfGrid particle_grid(const std::string& h5_file, std::uint64_t particles, long
   return g;
 }
 
-XdmfGrid mesh_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t triangles,
-                   long step, double time) {
+namespace {
+
+// Vertices and cells of `corners` each, as snapshot_layout stores a mesh or a line set.
+XdmfGrid cells_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t cells,
+                    long step, double time, const char* prefix, const char* topology,
+                    const char* dataset, int corners) {
   using snapshot_layout::Kind;
   XdmfGrid g;
-  g.name = "mesh_" + snapshot_layout::step_digits(step);
+  g.name = prefix + snapshot_layout::step_digits(step);
   g.time = time;
-  g.topology = "Triangle";
-  g.elements = triangles;
-  g.connectivity = item(h5_file, snapshot_layout::kMeshTriangles, triangles, 3, Kind::i32);
+  g.topology = topology;
+  g.elements = cells;
+  g.connectivity = item(h5_file, dataset, cells, corners, Kind::i32);
   g.geometry = item(h5_file, snapshot_layout::kMeshVertices, vertices, 3, Kind::f64);
   return g;
 }
 
+} // namespace
+
+XdmfGrid mesh_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t triangles,
+                   long step, double time) {
+  return cells_grid(h5_file, vertices, triangles, step, time, "mesh_", "Triangle",
+                    snapshot_layout::kMeshTriangles, 3);
+}
+
 XdmfGrid lines_grid(const std::string& h5_file, std::uint64_t vertices, std::uint64_t segments,
                     long step, double time) {
-  using snapshot_layout::Kind;
-  XdmfGrid g;
-  g.name = "lines_" + snapshot_layout::step_digits(step);
-  g.time = time;
-  g.topology = "Polyline";
-  g.elements = segments;
-  g.connectivity = item(h5_file, snapshot_layout::kMeshSegments, segments, 2, Kind::i32);
-  g.geometry = item(h5_file, snapshot_layout::kMeshVertices, vertices, 3, Kind::f64);
-  return g;
+  return cells_grid(h5_file, vertices, segments, step, time, "lines_", "Polyline",
+                    snapshot_layout::kMeshSegments, 2);
 }
 
 } // namespace pstac::io
