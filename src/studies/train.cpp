@@ -150,33 +150,41 @@ const config::Schema& train_schema() {
   return schema;
 }
 
-int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(ctx.comm, &rank);
-  MPI_Comm_size(ctx.comm, &nranks);
-  const bool root = rank == 0;
-  const std::string table = cfg.string("train", "table");
-  const std::vector<std::string> in_names = split_list(cfg.string("train", "inputs"));
-  const std::vector<std::string> out_names = split_list(cfg.string("train", "outputs"));
-  if (in_names.empty() || out_names.empty())
+namespace {
+
+// The rows the study learns from: the input and output columns of the table and of
+// also_tables (relative to the config file), read by every rank (no broadcast needed).
+struct TrainData {
+  std::vector<std::string> tables, in_names, out_names;
+  TableColumns in, out;
+  long rows() const { return static_cast<long>(in.values.rows()); }
+};
+
+TrainData read_train_data(const config::Config& cfg) {
+  TrainData d;
+  d.in_names = split_list(cfg.string("train", "inputs"));
+  d.out_names = split_list(cfg.string("train", "outputs"));
+  if (d.in_names.empty() || d.out_names.empty())
     throw InputError(cfg.where("train", "inputs") + ": give at least one input and one output");
-  std::vector<std::string> tables{table};
+  d.tables = {cfg.string("train", "table")};
   const std::filesystem::path here = std::filesystem::path(cfg.source_file()).parent_path();
   for (const std::string& t : split_list(cfg.string("train", "also_tables"))) {
     const std::filesystem::path p =
         std::filesystem::path(t).is_absolute() ? std::filesystem::path(t) : here / t;
     if (!std::filesystem::exists(p))
       throw InputError(cfg.where("train", "also_tables") + ": no file '" + p.string() + "'");
-    tables.push_back(p.string());
+    d.tables.push_back(p.string());
   }
-  // Every rank reads the (small) tables itself: no broadcast needed, the same rows everywhere.
-  TableColumns in = read_results_columns(tables[0], in_names);
-  TableColumns out = read_results_columns(tables[0], out_names);
-  for (std::size_t k = 1; k < tables.size(); ++k) {
-    append_rows(in, read_results_columns(tables[k], in_names), tables[k]);
-    append_rows(out, read_results_columns(tables[k], out_names), tables[k]);
+  d.in = read_results_columns(d.tables[0], d.in_names);
+  d.out = read_results_columns(d.tables[0], d.out_names);
+  for (std::size_t k = 1; k < d.tables.size(); ++k) {
+    append_rows(d.in, read_results_columns(d.tables[k], d.in_names), d.tables[k]);
+    append_rows(d.out, read_results_columns(d.tables[k], d.out_names), d.tables[k]);
   }
-  const long n = static_cast<long>(in.values.rows());
+  return d;
+}
+
+FitSettings fit_settings(const config::Config& cfg) {
   FitSettings s;
   s.model = cfg.string("train", "model");
   s.train.optimizer = cfg.string("train", "optimizer");
@@ -185,43 +193,37 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   s.train.epochs = static_cast<long>(cfg.integer("train", "epochs"));
   s.hidden = static_cast<int>(cfg.integer("train", "hidden"));
   s.seed = static_cast<std::uint64_t>(cfg.integer("train", "seed"));
-  const auto seed = s.seed;
-  // The split: rows in a seeded shuffle (raw engine output, the same everywhere); the first
-  // test_fraction of them are the test rows.
-  std::vector<long> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0L);
+  return s;
+}
+
+// The split: rows in a seeded shuffle (raw engine output, the same everywhere); the first
+// test_fraction of them are the test rows. `order` is the shuffle (the folds cut it too).
+struct Split {
+  std::vector<long> order, train, test;
+};
+
+Split split_rows(const config::Config& cfg, long n, std::uint64_t seed, const std::string& table) {
+  Split sp;
+  sp.order.resize(static_cast<std::size_t>(n));
+  std::iota(sp.order.begin(), sp.order.end(), 0L);
   std::mt19937_64 rng(seed);
-  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
-  const auto n_test = static_cast<std::size_t>(
-      std::llround(cfg.real("train", "test_fraction") * static_cast<double>(n)));
-  std::vector<long> test(order.begin(), order.begin() + static_cast<long>(n_test));
-  std::vector<long> train(order.begin() + static_cast<long>(n_test), order.end());
-  std::sort(test.begin(), test.end());
-  std::sort(train.begin(), train.end());
-  if (static_cast<long>(train.size()) < 2)
+  for (std::size_t i = sp.order.size(); i > 1; --i) std::swap(sp.order[i - 1], sp.order[rng() % i]);
+  const auto n_test =
+      static_cast<long>(std::llround(cfg.real("train", "test_fraction") * static_cast<double>(n)));
+  sp.test.assign(sp.order.begin(), sp.order.begin() + n_test);
+  sp.train.assign(sp.order.begin() + n_test, sp.order.end());
+  std::sort(sp.test.begin(), sp.test.end());
+  std::sort(sp.train.begin(), sp.train.end());
+  if (static_cast<long>(sp.train.size()) < 2)
     throw InputError(
-        fmt::format("{}: {} finished rows leave {} for training", table, n, train.size()));
-  if (root && !ctx.quiet)
-    std::printf("pstac: train: %ld rows of %s (%zu train, %zu test), %zu inputs, %zu outputs, "
-                "%s on %d rank(s)\n",
-                n, fmt::format("{}", fmt::join(tables, ", ")).c_str(), train.size(), test.size(),
-                in_names.size(), out_names.size(),
-                s.model == "gp" ? "Gaussian process (Matern 5/2)"
-                                : fmt::format("{} hidden units, {}, {} epochs", s.hidden,
-                                              s.train.optimizer, s.train.epochs)
-                                      .c_str(),
-                nranks);
-  Fitted f = fit(in, out, train, s, ctx.comm);
-  f.model.sources = tables;
-  nlohmann::json report;
-  report["study"] = "train";
-  report["table"] = table;
-  report["tables"] = tables;
-  report["model"] = s.model;
-  report["rows"] = n;
-  report["train_rows"] = train.size();
-  report["test_rows"] = test.size();
-  report["ranks"] = nranks;
+        fmt::format("{}: {} finished rows leave {} for training", table, n, sp.train.size()));
+  return sp;
+}
+
+// train.json's description of the fitted model: the GP's hyper-parameters per output or the
+// network's settings and training.
+void describe_fit(nlohmann::json& report, const Fitted& f, const FitSettings& s,
+                  const std::vector<std::string>& out_names) {
   report["seconds"] = f.report.seconds;
   if (s.model == "gp") {
     // Per output: the fitted hyper-parameters, length scales in units of half the input's range.
@@ -234,98 +236,145 @@ int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
           {"noise_variance", h.noise},
           {"log_marginal_likelihood", f.model.gps[c].log_marginal_likelihood()}};
     }
-  } else {
-    report["settings"] = {{"hidden", s.hidden},
-                          {"optimizer", s.train.optimizer},
-                          {"learning_rate", s.train.learning_rate},
-                          {"l2", s.train.l2},
-                          {"epochs", s.train.epochs},
-                          {"seed", seed}};
-    report["final_loss"] = f.report.loss;
-    report["epochs_run"] = f.report.epochs;
-    report["seconds_per_epoch"] = f.report.seconds_per_epoch;
+    return;
   }
-  report["train_errors"] = errors(f.model, in, out, train);
-  report["test_errors"] = errors(f.model, in, out, test);
-  // k-fold cross-validation over all rows: each fold held out once. Besides each fold's
-  // errors, the held-out predictions of all folds together (one row per fold, as leave-one-out
-  // with folds = rows, still gives an estimate).
-  if (const long k = static_cast<long>(cfg.integer("train", "folds")); k >= 2) {
-    if (k > n) throw InputError(cfg.where("train", "folds") + ": more folds than rows");
-    nlohmann::json folds = nlohmann::json::array();
-    Eigen::MatrixXd pooled(out.values.rows(), out.values.cols());
-    for (long fold = 0; fold < k; ++fold) {
-      std::vector<long> hold, rest;
-      for (std::size_t i = 0; i < order.size(); ++i)
-        (static_cast<long>(i) % k == fold ? hold : rest).push_back(order[i]);
-      const Fitted g = fit(in, out, rest, s, ctx.comm);
-      folds.push_back(errors(g.model, in, out, hold));
-      const Eigen::MatrixXd p = g.model.predict(rows_of(in.values, hold));
-      for (std::size_t r = 0; r < hold.size(); ++r)
-        pooled.row(hold[r]) = p.row(static_cast<Eigen::Index>(r));
-    }
-    report["cross_validation"] = folds;
-    report["cross_validation_pooled"] = errors_of(pooled, out.values, out);
+  report["settings"] = {{"hidden", s.hidden},
+                        {"optimizer", s.train.optimizer},
+                        {"learning_rate", s.train.learning_rate},
+                        {"l2", s.train.l2},
+                        {"epochs", s.train.epochs},
+                        {"seed", s.seed}};
+  report["final_loss"] = f.report.loss;
+  report["epochs_run"] = f.report.epochs;
+  report["seconds_per_epoch"] = f.report.seconds_per_epoch;
+}
+
+// k-fold cross-validation over all rows: each fold held out once. Besides each fold's errors,
+// the held-out predictions of all folds together (one row per fold, as leave-one-out with
+// folds = rows, still gives an estimate).
+void cross_validate(const config::Config& cfg, const TrainData& d, const Split& sp,
+                    const FitSettings& s, MPI_Comm comm, nlohmann::json& report) {
+  const long k = static_cast<long>(cfg.integer("train", "folds"));
+  if (k < 2) return;
+  if (k > d.rows()) throw InputError(cfg.where("train", "folds") + ": more folds than rows");
+  nlohmann::json folds = nlohmann::json::array();
+  Eigen::MatrixXd pooled(d.out.values.rows(), d.out.values.cols());
+  for (long fold = 0; fold < k; ++fold) {
+    std::vector<long> hold, rest;
+    for (std::size_t i = 0; i < sp.order.size(); ++i)
+      (static_cast<long>(i) % k == fold ? hold : rest).push_back(sp.order[i]);
+    const Fitted g = fit(d.in, d.out, rest, s, comm);
+    folds.push_back(errors(g.model, d.in, d.out, hold));
+    const Eigen::MatrixXd p = g.model.predict(rows_of(d.in.values, hold));
+    for (std::size_t r = 0; r < hold.size(); ++r)
+      pooled.row(hold[r]) = p.row(static_cast<Eigen::Index>(r));
   }
-  if (root) {
-    const std::filesystem::path dir = cfg.string("output", "dir");
-    std::filesystem::create_directories(dir);
-    io::write_text_atomic(dir / "config.ini", cfg.effective_ini());
-    f.model.save((dir / "model.json").string());
-    io::write_json_atomic(dir / "train.json", report);
-    // Every row with its set (train/test), the true outputs and the predictions.
-    const Eigen::MatrixXd p = f.model.predict(in.values);
-    std::string csv = "row,set";
-    for (std::size_t c = 0; c < in.names.size(); ++c)
-      csv += "," + in.names[c] + (in.units[c].empty() ? "" : " [" + in.units[c] + "]");
-    for (std::size_t c = 0; c < out.names.size(); ++c) {
-      const std::string u = out.units[c].empty() ? "" : " [" + out.units[c] + "]";
-      csv += "," + out.names[c] + u + "," + out.names[c] + "_predicted" + u;
-    }
+  report["cross_validation"] = folds;
+  report["cross_validation_pooled"] = errors_of(pooled, d.out.values, d.out);
+}
+
+// predictions.csv: every row with its set (train/test), the true outputs and the predictions.
+std::string predictions_csv(const TrainData& d, const Split& sp, const SurrogateModel& m) {
+  const Eigen::MatrixXd p = m.predict(d.in.values);
+  std::string csv = "row,set";
+  for (std::size_t c = 0; c < d.in.names.size(); ++c)
+    csv += "," + d.in.names[c] + (d.in.units[c].empty() ? "" : " [" + d.in.units[c] + "]");
+  for (std::size_t c = 0; c < d.out.names.size(); ++c) {
+    const std::string u = d.out.units[c].empty() ? "" : " [" + d.out.units[c] + "]";
+    csv += "," + d.out.names[c] + u + "," + d.out.names[c] + "_predicted" + u;
+  }
+  csv += "\n";
+  for (long i = 0; i < d.rows(); ++i) {
+    csv += fmt::format("{},{}", i + 1,
+                       std::binary_search(sp.test.begin(), sp.test.end(), i) ? "test" : "train");
+    for (Eigen::Index c = 0; c < d.in.values.cols(); ++c)
+      csv += fmt::format(",{:.10g}", d.in.values(i, c));
+    for (Eigen::Index c = 0; c < d.out.values.cols(); ++c)
+      csv += fmt::format(",{:.10g},{:.10g}", d.out.values(i, c), p(i, c));
     csv += "\n";
-    for (long i = 0; i < n; ++i) {
-      csv += fmt::format("{},{}", i + 1,
-                         std::binary_search(test.begin(), test.end(), i) ? "test" : "train");
-      for (Eigen::Index c = 0; c < in.values.cols(); ++c)
-        csv += fmt::format(",{:.10g}", in.values(i, c));
-      for (Eigen::Index c = 0; c < out.values.cols(); ++c)
-        csv += fmt::format(",{:.10g},{:.10g}", out.values(i, c), p(i, c));
-      csv += "\n";
-    }
-    io::write_text_atomic(dir / "predictions.csv", csv);
-    if (!ctx.nested) {
-      for (const std::string& o : out_names) {
-        const auto& te = report["test_errors"];
-        std::printf("pstac: train: %s: N-RMS %.3g %% (train), %s (test)\n", o.c_str(),
-                    report["train_errors"][o]["nrms_percent"].get<double>(),
-                    te.contains(o)
-                        ? fmt::format("{:.3g} %, R {:.4f}", te[o]["nrms_percent"].get<double>(),
-                                      te[o]["r"].get<double>())
-                              .c_str()
-                        : "no test rows");
-        if (report.contains("cross_validation_pooled")) {
-          const double r = report["cross_validation_pooled"][o]["r"].get<double>();
-          std::printf("pstac: train: %s: %ld-fold cross-validation N-RMS %.3g %%, R %.4f\n",
-                      o.c_str(), static_cast<long>(cfg.integer("train", "folds")),
-                      report["cross_validation_pooled"][o]["nrms_percent"].get<double>(), r);
-          // Held-out predictions that hardly follow the data: the design does not resolve
-          // this output (its variation is of the order of the runs' own scatter).
-          if (!(r > 0.5))
-            std::printf("pstac: train: warning: %s: held-out predictions barely follow the "
-                        "data (R %.2f); a map of it shows scatter, not a trend; replicates "
-                        "(a factor simulation.seed) would measure the scatter\n",
-                        o.c_str(), r);
-        }
-      }
-      if (s.model == "gp")
-        std::printf("pstac: train: %.3g s; model %s\n", f.report.seconds,
-                    (dir / "model.json").c_str());
-      else
-        std::printf("pstac: train: %.3g s (%.3g ms per epoch on %d rank(s)); model %s\n",
-                    f.report.seconds, 1e3 * f.report.seconds_per_epoch, nranks,
-                    (dir / "model.json").c_str());
-    }
   }
+  return csv;
+}
+
+// The errors per output (and a warning for an output the design does not resolve), then the
+// time and where the model is.
+void print_results(const nlohmann::json& report, const TrainData& d, const Fitted& f,
+                   const FitSettings& s, long folds, int nranks,
+                   const std::filesystem::path& model) {
+  for (const std::string& o : d.out_names) {
+    const auto& te = report["test_errors"];
+    std::printf("pstac: train: %s: N-RMS %.3g %% (train), %s (test)\n", o.c_str(),
+                report["train_errors"][o]["nrms_percent"].get<double>(),
+                te.contains(o)
+                    ? fmt::format("{:.3g} %, R {:.4f}", te[o]["nrms_percent"].get<double>(),
+                                  te[o]["r"].get<double>())
+                          .c_str()
+                    : "no test rows");
+    if (!report.contains("cross_validation_pooled")) continue;
+    const double r = report["cross_validation_pooled"][o]["r"].get<double>();
+    std::printf("pstac: train: %s: %ld-fold cross-validation N-RMS %.3g %%, R %.4f\n", o.c_str(),
+                folds, report["cross_validation_pooled"][o]["nrms_percent"].get<double>(), r);
+    // Held-out predictions that hardly follow the data: the design does not resolve this
+    // output (its variation is of the order of the runs' own scatter).
+    if (!(r > 0.5))
+      std::printf("pstac: train: warning: %s: held-out predictions barely follow the data (R "
+                  "%.2f); a map of it shows scatter, not a trend; replicates (a factor "
+                  "simulation.seed) would measure the scatter\n",
+                  o.c_str(), r);
+  }
+  if (s.model == "gp")
+    std::printf("pstac: train: %.3g s; model %s\n", f.report.seconds, model.c_str());
+  else
+    std::printf("pstac: train: %.3g s (%.3g ms per epoch on %d rank(s)); model %s\n",
+                f.report.seconds, 1e3 * f.report.seconds_per_epoch, nranks, model.c_str());
+}
+
+} // namespace
+
+// The study as phases: read the tables, split the rows, fit, judge (held-out rows and folds),
+// write and print.
+int train_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(ctx.comm, &rank);
+  MPI_Comm_size(ctx.comm, &nranks);
+  const TrainData d = read_train_data(cfg);
+  const FitSettings s = fit_settings(cfg);
+  const Split sp = split_rows(cfg, d.rows(), s.seed, d.tables[0]);
+  if (rank == 0 && !ctx.quiet)
+    std::printf("pstac: train: %ld rows of %s (%zu train, %zu test), %zu inputs, %zu outputs, "
+                "%s on %d rank(s)\n",
+                d.rows(), fmt::format("{}", fmt::join(d.tables, ", ")).c_str(), sp.train.size(),
+                sp.test.size(), d.in_names.size(), d.out_names.size(),
+                s.model == "gp" ? "Gaussian process (Matern 5/2)"
+                                : fmt::format("{} hidden units, {}, {} epochs", s.hidden,
+                                              s.train.optimizer, s.train.epochs)
+                                      .c_str(),
+                nranks);
+  Fitted f = fit(d.in, d.out, sp.train, s, ctx.comm);
+  f.model.sources = d.tables;
+  nlohmann::json report;
+  report["study"] = "train";
+  report["table"] = d.tables[0];
+  report["tables"] = d.tables;
+  report["model"] = s.model;
+  report["rows"] = d.rows();
+  report["train_rows"] = sp.train.size();
+  report["test_rows"] = sp.test.size();
+  report["ranks"] = nranks;
+  describe_fit(report, f, s, d.out_names);
+  report["train_errors"] = errors(f.model, d.in, d.out, sp.train);
+  report["test_errors"] = errors(f.model, d.in, d.out, sp.test);
+  cross_validate(cfg, d, sp, s, ctx.comm, report);
+  if (rank != 0) return 0;
+  const std::filesystem::path dir = cfg.string("output", "dir");
+  std::filesystem::create_directories(dir);
+  io::write_text_atomic(dir / "config.ini", cfg.effective_ini());
+  f.model.save((dir / "model.json").string());
+  io::write_json_atomic(dir / "train.json", report);
+  io::write_text_atomic(dir / "predictions.csv", predictions_csv(d, sp, f.model));
+  if (!ctx.nested)
+    print_results(report, d, f, s, static_cast<long>(cfg.integer("train", "folds")), nranks,
+                  dir / "model.json");
   return 0;
 }
 
