@@ -36,9 +36,11 @@ void BondSet::index(const ParticleStore& p) {
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.flags[i] & kGhost) slot_.emplace(p.gid[i], static_cast<std::int32_t>(i));
   indexed_size_ = p.size();
+  ends_valid_ = false;
 }
 
 void BondSet::sort_unique() {
+  ends_valid_ = false;
   // Bonds that arrived (migration, a checkpoint read or written) join; where this rank holds
   // the bond already, the copies are equal and one is kept.
   bonds_.insert(bonds_.end(), incoming_.begin(), incoming_.end());
@@ -172,11 +174,12 @@ void BondSet::on_rebuild(const ParticleStore& p) {
   }
 }
 
-void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*owned*/, double dt) {
-  if (p.size() != indexed_size_) index(p);
-  if (!incoming_.empty()) sort_unique(); // e.g. put back after a checkpoint was written
-  bool any_broken = false;
-  for (Bond& b : bonds_) {
+// Each bond's two slots, found once per change of the store or of the bond list rather than
+// twice a bond every step.
+void BondSet::resolve_ends(const ParticleStore& p) {
+  ends_.resize(bonds_.size());
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    const Bond& b = bonds_[k];
     const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
     if (a == slot_.end() || c == slot_.end()) {
       const auto& known = a == slot_.end() ? c : a;
@@ -187,15 +190,25 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
           std::to_string(p.x[known->second].x) + ", " + std::to_string(p.x[known->second].y) +
           ", " + std::to_string(p.x[known->second].z) + ")");
     }
-    const std::int32_t i = a->second, j = c->second;
+    ends_[k] = {a->second, c->second};
+  }
+  ends_valid_ = true;
+}
+
+void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*owned*/, double dt) {
+  if (p.size() != indexed_size_) index(p);
+  if (!incoming_.empty()) sort_unique(); // e.g. put back after a checkpoint was written
+  if (!ends_valid_) resolve_ends(p);
+  std::size_t kept = 0; // broken bonds are dropped as the loop goes, keeping the order
+  for (std::size_t k = 0; k < bonds_.size(); ++k) {
+    Bond& b = bonds_[k];
+    const auto [i, j] = ends_[k];
     const BondForce f = bond_force(b.state,
                                    {domain_.displacement(p.x[i], p.x[j]), p.v[i] - p.v[j], p.w[i],
                                     p.w[j], p.radius[i], p.radius[j]},
                                    dt);
     if (f.broken) {
       if (owned_flag_[i]) ++broken_of_[b.lo][f.by_tension ? 0 : 1];
-      b.lo = -1; // removed below
-      any_broken = true;
       continue;
     }
     if (owned_flag_[i]) {
@@ -206,11 +219,14 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
       p.f[j] -= f.force;
       p.t[j] += f.torque_j;
     }
+    if (kept != k) {
+      bonds_[kept] = b;
+      ends_[kept] = ends_[k];
+    }
+    ++kept;
   }
-  if (any_broken)
-    bonds_.erase(
-        std::remove_if(bonds_.begin(), bonds_.end(), [](const Bond& b) { return b.lo < 0; }),
-        bonds_.end());
+  bonds_.resize(kept);
+  ends_.resize(kept);
 }
 
 void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) {

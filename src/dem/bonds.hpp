@@ -62,12 +62,15 @@ public:
 private:
   void index(const ParticleStore& p);
   void sort_unique();
+  void resolve_ends(const ParticleStore& p);
 
   Domain domain_;
   MaterialTable materials_;
   BondParams params_;
   std::vector<Bond> bonds_;
   std::vector<Bond> incoming_; // from put_particle_state(), merged by sort_unique()
+  std::vector<std::array<std::int32_t, 2>> ends_; // slots of each bond's lo and hi
+  bool ends_valid_ = false;
   std::unordered_map<std::int64_t, std::int32_t> slot_; // gid -> index, the owned copy first
   std::vector<char> owned_flag_;                        // per index of the last index()
   // Bonds broken, counted at their lower-gid particle (tension, shear): they travel with it.

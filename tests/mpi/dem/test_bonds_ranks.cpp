@@ -88,6 +88,22 @@ Bonded build(MPI_Comm comm) {
   return b;
 }
 
+// Steps the serial reference and the parallel run together, then checks that the parallel
+// run's bond counts are the reference's; returns the reference's.
+BondCounts step_alike(Bonded& ref, Bonded& par, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    ref.solver->step();
+    par.solver->step();
+  }
+  ref.bonds->reduce(MPI_COMM_SELF);
+  par.bonds->reduce(MPI_COMM_WORLD);
+  const BondCounts a = ref.bonds->counts(), b = par.bonds->counts();
+  CHECK(b.intact == a.intact);
+  CHECK(b.broken_tension == a.broken_tension);
+  CHECK(b.broken_shear == a.broken_shear);
+  return a;
+}
+
 } // namespace
 
 TEST_CASE("bonds break alike on any rank count and migrate with their grains",
@@ -101,20 +117,11 @@ TEST_CASE("bonds break alike on any rank count and migrate with their grains",
   // boundary bonded across), x and z are not.
   CHECK(formed == 3L * kNx * kNy * kNz - kNy * kNz - kNx * kNy);
   CHECK(par.bonds->counts().intact == formed);
-  for (int k = 0; k < 3000; ++k) {
-    ref.solver->step();
-    par.solver->step();
-  }
-  ref.bonds->reduce(MPI_COMM_SELF);
-  par.bonds->reduce(MPI_COMM_WORLD);
-  const BondCounts a = ref.bonds->counts(), b = par.bonds->counts();
-  // The block did tear (some bonds broke, not all), and both runs agree bond for bond.
+  // The block tears (some bonds break, not all), and both runs agree bond for bond.
+  const BondCounts a = step_alike(ref, par, 3000);
   CHECK(a.broken_tension + a.broken_shear > 0);
   CHECK(a.intact > 0);
   CHECK(a.intact + a.broken_tension + a.broken_shear == formed);
-  CHECK(b.intact == a.intact);
-  CHECK(b.broken_tension == a.broken_tension);
-  CHECK(b.broken_shear == a.broken_shear);
   const Comparison cmp = compare(*par.solver, *ref.solver);
   CHECK(summed(*par.solver, cmp.missing) == 0);
   const long differ = summed(*par.solver, cmp.differ);
@@ -123,7 +130,7 @@ TEST_CASE("bonds break alike on any rank count and migrate with their grains",
   if (world_rank() == 0)
     std::printf("bonds, %d ranks: %ld formed, %ld intact, %ld broken in tension, %ld in shear; "
                 "%ld grains differ in bits\n",
-                world_size(), formed, b.intact, b.broken_tension, b.broken_shear, differ);
+                world_size(), formed, a.intact, a.broken_tension, a.broken_shear, differ);
 }
 
 TEST_CASE("bonds survive a checkpoint and a restart on another rank count",
@@ -158,25 +165,15 @@ TEST_CASE("bonds survive a checkpoint and a restart on another rank count",
   ref.bonds->reduce(MPI_COMM_SELF);
   par.bonds->reduce(MPI_COMM_WORLD);
   CHECK(par.bonds->counts().intact == ref.bonds->counts().intact);
-  for (int k = 0; k < after; ++k) {
-    ref.solver->step();
-    par.solver->step();
-  }
-  ref.bonds->reduce(MPI_COMM_SELF);
-  par.bonds->reduce(MPI_COMM_WORLD);
-  const BondCounts a = ref.bonds->counts(), b = par.bonds->counts();
+  const BondCounts a = step_alike(ref, par, after);
   CHECK(a.broken_tension + a.broken_shear > 0);
-  CHECK(b.intact == a.intact);
-  CHECK(b.broken_tension == a.broken_tension);
-  CHECK(b.broken_shear == a.broken_shear);
   const Comparison cmp = compare(*par.solver, *ref.solver);
   CHECK(summed(*par.solver, cmp.missing) == 0);
   const long differ = summed(*par.solver, cmp.differ);
   if (world_rank() == 0)
     std::printf("bonds restarted on %d ranks: %ld intact, %ld broken in tension, %ld in shear "
-                "(reference %ld, %ld, %ld); max |dx|/L %.3g, %ld grains differ in bits\n",
-                world_size(), b.intact, b.broken_tension, b.broken_shear, a.intact,
-                a.broken_tension, a.broken_shear, cmp.max_dx, differ);
+                "(as the reference); max |dx|/L %.3g, %ld grains differ in bits\n",
+                world_size(), a.intact, a.broken_tension, a.broken_shear, cmp.max_dx, differ);
   // As the other checkpoint test: a restart adds a rebuild; round-off is what is promised.
   CHECK(cmp.max_dx <= 1e-9);
 }
