@@ -1,14 +1,12 @@
 #include "io/checkpoint.hpp"
 
 #include "core/error.hpp"
-#include "dem/particle_record.hpp"
 #include "io/checkpoint_check.hpp"
+#include "io/checkpoint_records.hpp"
 #include "io/collective_error.hpp"
 #include "io/h5_write.hpp"
 
 #include <fmt/format.h>
-#include <numeric>
-#include <unordered_set>
 
 namespace pstac::io {
 
@@ -18,32 +16,15 @@ namespace {
 // checksum; 4: contact history of 9 words (the micro-slip branch state).
 constexpr std::int64_t kVersion = 4;
 
-void write_doubles(hid_t file, const std::string& name, const std::vector<double>& v) {
-  H5Handle d = h5::create_dataset(file, name, H5T_IEEE_F64LE, v.size(), 1);
-  h5::write_rows(d.get(), H5T_NATIVE_DOUBLE, v.data(), 0, v.size(), 1, false);
-}
+constexpr const char* kWhat = "pstac checkpoint";
 
 std::vector<double> read_doubles(hid_t file, const std::string& name,
                                  const std::filesystem::path& path) {
-  H5Handle d(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d.valid())
-    throw InputError(fmt::format("{}: not a pstac checkpoint (no {})", path.string(), name));
-  H5Handle s(H5Dget_space(d.get()), H5Sclose);
-  const hssize_t n = H5Sget_simple_extent_npoints(s.get());
-  std::vector<double> v(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
-  if (n > 0 && H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    throw RunError(fmt::format("{}: cannot read {}", path.string(), name));
-  return v;
+  return io::read_doubles(file, name, path, kWhat);
 }
 
 double read_attribute(hid_t file, const char* name, const std::filesystem::path& path) {
-  if (H5Aexists(file, name) <= 0)
-    throw InputError(
-        fmt::format("{}: not a pstac checkpoint (no attribute {})", path.string(), name));
-  H5Handle a(H5Aopen(file, name, H5P_DEFAULT), H5Aclose);
-  double v = 0.0;
-  H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v);
-  return v;
+  return io::read_attribute(file, name, path, kWhat);
 }
 
 // Inserter progress as doubles; the random stream's text is stored as its bytes.
@@ -82,49 +63,9 @@ void write_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
   int rank = 0, nranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &nranks);
-  const auto& P = solver.particles;
   const std::size_t nw = solver.walls().size();
-  const auto& contributors = solver.contributors();
-  const std::size_t nc = contributors.size();
-
-  // Each owned particle as a migration record: state, wall and pair history, mesh springs.
-  std::unordered_set<std::int64_t> gids;
-  for (const std::int32_t i : solver.owned_indices()) gids.insert(P.gid[i]);
-  std::vector<std::unordered_map<std::int64_t, std::vector<double>>> extra_state(nc);
-  for (std::size_t c = 0; c < nc; ++c) contributors[c]->take_particle_state(gids, extra_state[c]);
-  const dem::NeighborList& list = solver.neighbor_list();
-  const auto& hist = solver.pair_history();
-  std::vector<double> mine;
-  std::vector<std::int64_t> partners;
-  std::vector<dem::ContactHistory> row;
-  std::vector<std::vector<double>> extra(nc);
-  for (const std::int32_t i : solver.owned_indices()) {
-    partners.clear();
-    row.clear();
-    if (!hist.empty() && static_cast<std::size_t>(i) < list.rows())
-      for (std::int32_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
-        if (!dem::at_rest(hist[k])) {
-          partners.push_back(P.gid[list.neighbors[k]]);
-          row.push_back(hist[k]);
-        }
-    for (std::size_t c = 0; c < nc; ++c) {
-      auto it = extra_state[c].find(P.gid[i]);
-      extra[c] = it == extra_state[c].end() ? std::vector<double>{} : it->second;
-    }
-    const std::span<const dem::ContactHistory> walls(solver.wall_history().data() + i * nw, nw);
-    dem::pack_migrant(P, i, walls, partners, row, extra, mine);
-  }
-  // The springs go back: writing a checkpoint must not change the run.
-  for (std::size_t c = 0; c < nc; ++c)
-    for (auto& [gid, words] : extra_state[c]) contributors[c]->put_particle_state(gid, words);
-
-  const int count = static_cast<int>(mine.size());
-  std::vector<int> counts(nranks), offsets(nranks, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
-  std::vector<double> records(rank == 0 ? offsets.back() + counts.back() : 0);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, records.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, comm);
+  const std::size_t nc = solver.contributors().size();
+  const std::vector<double> records = gather_records(solver, all_parts(solver));
 
   std::string error;
   if (rank == 0) {
@@ -168,9 +109,6 @@ void write_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
 
 void read_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
   MPI_Comm comm = solver.comm();
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &nranks);
   std::string error;
   std::vector<double> records, walls;
   std::vector<std::vector<double>> inserters;
@@ -225,46 +163,14 @@ void read_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
   }
   throw_if_any_failed(error, comm);
 
+  RecordShare mine = share_records(solver, records, all_parts(solver));
   const std::size_t nw = solver.walls().size();
-  const std::size_t nc = solver.contributors().size();
-  dem::ParticleStore all;
-  std::vector<dem::ContactHistory> all_walls;
-  dem::ContactRows all_rows;
-  std::vector<std::vector<std::pair<std::int64_t, std::vector<double>>>> extra(nc);
-  for (std::size_t q = 0; q < records.size();)
-    q += dem::unpack_migrant(records.data() + q, nw, all, all_walls, all_rows, nc,
-                             [&](std::size_t c, std::int64_t gid, std::span<const double> w) {
-                               extra[c].emplace_back(gid, std::vector<double>(w.begin(), w.end()));
-                             });
-  // Share the particles out by position in the file; the first rebuild sorts them out.
-  std::vector<std::int32_t> keep;
-  for (std::size_t k = 0; k < all.size(); ++k)
-    if (static_cast<int>(k % nranks) == rank) keep.push_back(static_cast<std::int32_t>(k));
-  dem::ParticleStore mine;
-  std::vector<dem::ContactHistory> mine_walls;
-  dem::ContactRows mine_rows;
-  std::vector<double> rec;
-  std::unordered_set<std::int64_t> kept_gids;
-  for (const std::int32_t k : keep) {
-    rec.clear();
-    dem::pack_state(all, k, {}, rec);
-    dem::unpack_state(rec.data(), mine);
-    mine_walls.insert(mine_walls.end(), all_walls.begin() + k * nw,
-                      all_walls.begin() + (k + 1) * nw);
-    for (std::int32_t e = all_rows.begin(k); e < all_rows.end(k); ++e)
-      mine_rows.add(all_rows.partner(e), all_rows.history(e));
-    mine_rows.end_row();
-    kept_gids.insert(all.gid[k]);
-  }
-  for (std::size_t c = 0; c < nc; ++c)
-    for (const auto& [gid, words] : extra[c])
-      if (kept_gids.count(gid)) solver.contributors()[c]->put_particle_state(gid, words);
   for (std::size_t w = 0; w < nw; ++w)
     solver.walls()[w].point = {walls.at(3 * w), walls.at(3 * w + 1), walls.at(3 * w + 2)};
   for (std::size_t k = 0; k < inserters.size(); ++k)
     solver.inserters()[k].set_state(inserter_state(inserters[k]));
   for (const auto& c : solver.contributors()) c->restart_at(head[0], solver.settings().dt);
-  solver.restore(std::move(mine), std::move(mine_walls), std::move(mine_rows), head[0],
+  solver.restore(std::move(mine.owned), std::move(mine.walls), std::move(mine.rows), head[0],
                  static_cast<long>(head[1]), static_cast<std::int64_t>(head[2]),
                  static_cast<long>(head[3]));
 }
