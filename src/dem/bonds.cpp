@@ -208,7 +208,11 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
                                     p.w[j], p.radius[i], p.radius[j]},
                                    dt);
     if (f.broken) {
-      if (owned_flag_[i]) ++broken_of_[b.lo][f.by_tension ? 0 : 1];
+      if (owned_flag_[i]) {
+        ++broken_of_[b.lo][f.by_tension ? 0 : 1];
+        const double a = p.radius[i] / (p.radius[i] + p.radius[j]);
+        breaks_.push_back({p.x[i] - domain_.displacement(p.x[i], p.x[j]) * a, now_, f.by_tension});
+      }
       continue;
     }
     if (owned_flag_[i]) {

@@ -20,6 +20,13 @@ struct Bond {
   BondState state;
 };
 
+// Where and when a bond broke: the point between its grains (split in the ratio of the radii).
+struct BondBreak {
+  Vec3 x;
+  double time = 0.0;
+  bool tension = false; // else shear
+};
+
 struct BondCounts {
   long intact = 0;
   long broken_tension = 0;
@@ -42,7 +49,7 @@ public:
   long bond(const ParticleStore& p, double distance_ratio);
 
   std::string name() const override { return "bonds"; }
-  void advance(double, double) override {}
+  void advance(double t, double) override { now_ = t; }
   void on_rebuild(const ParticleStore& p) override;
   void add_forces(ParticleStore& p, const std::vector<std::int32_t>& owned, double dt) override;
   void reduce(MPI_Comm comm) override;
@@ -56,6 +63,9 @@ public:
   // centre and the partner's nearest image, so a bond across a periodic side is drawn at its
   // lower end. For snapshots (bonds as lines in ParaView).
   void segments(const ParticleStore& p, std::vector<double>& xyz);
+  // The breaks this rank counted (at the owner of the bond's lower-gid grain), in order: the
+  // fracture of a tested sample. Rank-local; gather them for output.
+  const std::vector<BondBreak>& breaks() const { return breaks_; }
   // The bonds this rank holds, in (lo, hi) order (for output and tests).
   const std::vector<Bond>& bonds() const { return bonds_; }
 
@@ -77,6 +87,8 @@ private:
   std::unordered_map<std::int64_t, std::array<long, 2>> broken_of_;
   std::array<long, 2> broken_orphan_{0, 0}; // of lost particles, on a rank with none owned
   BondCounts counts_;
+  std::vector<BondBreak> breaks_;
+  double now_ = 0.0; // time of the step being evaluated
   std::size_t indexed_size_ = 0;
 };
 

@@ -33,6 +33,7 @@ void MeshBody::repose() {
 }
 
 void MeshBody::advance(double t, double dt) {
+  retired_ = t >= retire_time_;
   Vec3 load;
   if (motion_->needs_load()) {
     // Every rank must move the body identically, so the load is the sum over ranks.
@@ -49,6 +50,7 @@ void MeshBody::restart_at(double t, double dt) {
     throw InputError("mesh '" + name_ +
                      "': a restart cannot restore its force-controlled "
                      "motion (its state is not a function of time); run it from the start");
+  retired_ = t >= retire_time_;
   // Prescribed motions are functions of time: one advance puts the body at t.
   motion_->advance(t, dt, Vec3{});
   repose();
@@ -80,6 +82,7 @@ void MeshBody::add_forces(dem::ParticleStore& P, const std::vector<std::int32_t>
                           double dt) {
   local_force_ = local_torque_ = {};
   contacts_ = 0;
+  if (retired_) return;
   ensure_lists(P, owned);
   if (need_history_) history_.begin_step();
   const RigidVelocity& body = motion_->velocity();

@@ -9,6 +9,7 @@
 #include "mesh/motion.hpp"
 #include "mesh/tri_mesh.hpp"
 
+#include <limits>
 #include <memory>
 #include <mpi.h>
 #include <string>
@@ -30,6 +31,11 @@ public:
   // Torque point in reference coordinates; it moves with the body. Default: the motion's
   // pivot (axis origin), so a blade's axial torque is the torque about its own axis.
   void set_torque_point(const Vec3& reference_point) { torque_point_ref_ = reference_point; }
+
+  // From time t on the body touches nothing (a mould taken off a finished sample); it stays
+  // where it is in the snapshots. Honoured by the CPU backend.
+  void retire_at(double t) { retire_time_ = t; }
+  bool retired() const { return retired_; }
 
   std::string name() const override { return name_; }
   void advance(double t, double dt) override;
@@ -89,6 +95,8 @@ private:
   std::vector<dem::ContactHistory*> springs_;
   Vec3 local_force_, local_torque_, total_force_, total_torque_;
   std::size_t contacts_ = 0;
+  double retire_time_ = std::numeric_limits<double>::infinity();
+  bool retired_ = false;
 };
 
 } // namespace pstac::mesh
