@@ -165,7 +165,7 @@ SampleGeometry read_sample(dem::Solver& solver, const std::filesystem::path& pat
   } catch (const std::exception& e) {
     error = e.what();
   }
-  throw_if_any_failed(error, solver.comm());
+  throw_input_if_any_failed(error, solver.comm());
 
   RecordShare mine = share_records(solver, s.records, parts);
   error.clear();
@@ -176,7 +176,7 @@ SampleGeometry read_sample(dem::Solver& solver, const std::filesystem::path& pat
                           path.string(), names_of(s.names)[m]);
     m = std::max(map[m], 0);
   }
-  throw_if_any_failed(error, solver.comm());
+  throw_input_if_any_failed(error, solver.comm());
   solver.restore(std::move(mine.owned), std::move(mine.walls), std::move(mine.rows), 0.0, 0,
                  static_cast<std::int64_t>(s.head[1]), 0);
   const std::vector<double>& g = s.geometry;

@@ -2,6 +2,7 @@
 
 #include "scenarios/impact.hpp"
 #include "scenarios/pile.hpp"
+#include "scenarios/point_load.hpp"
 #include "scenarios/rheometer.hpp"
 #include "scenarios/spreading.hpp"
 
@@ -73,6 +74,9 @@ std::vector<ScenarioInfo>& registry() {
       {"spreading", "a roller or blade spreads a powder layer; measures Ms, thk, Qs, Rq, porosity",
        &spreading_schema, &spreading_run, spreading_outputs(), &spreading_measure,
        &spreading_check},
+      {"point_load", "ASTM D5731 point-load test of a bonded core: P, I_s and sigma_c",
+       &point_load_schema, &point_load_run, point_load_outputs(), &point_load_measure,
+       &point_load_check},
   };
   return list;
 }
