@@ -13,7 +13,8 @@ namespace pstac::dem {
 
 namespace {
 
-constexpr std::size_t kWords = 9; // lo, hi, length0, stiffness, strength, damping, shear xyz
+// lo, hi, length0, stiffness, strength, damping, shear xyz, twist, bend xyz
+constexpr std::size_t kWords = 13;
 
 bool key_less(const Bond& a, const Bond& b) {
   return std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
@@ -23,6 +24,11 @@ bool key_less(const Bond& a, const Bond& b) {
 
 BondSet::BondSet(Domain domain, MaterialTable materials, BondParams params)
     : domain_(domain), materials_(std::move(materials)), params_(params) {}
+
+BondSet::BondSet(Domain domain, MaterialTable materials, BondParams params,
+                 ParallelBondParams parallel)
+    : domain_(domain), materials_(std::move(materials)), params_(params), parallel_(true),
+      pb_(parallel) {}
 
 void BondSet::index(const ParticleStore& p) {
   slot_.clear();
@@ -127,10 +133,15 @@ long BondSet::bond(const ParticleStore& p, double distance_ratio) {
             bnd.hi = p.gid[hi];
             BondState& s = bnd.state;
             s.length0 = d;
-            s.stiffness = bond_stiffness(params_.stiffness_factor, linear_stiffness(pp, m_eq, phi));
-            s.strength = bond_strength(
-                phi, d,
-                bond_max_strength(params_.strength_factor, s.stiffness, pp.delta_max_ratio * phi));
+            if (parallel_) {
+              s.stiffness = parallel_bond_stiffness(pb_, p.radius[lo], p.radius[hi]);
+            } else {
+              s.stiffness =
+                  bond_stiffness(params_.stiffness_factor, linear_stiffness(pp, m_eq, phi));
+              s.strength = bond_strength(phi, d,
+                                         bond_max_strength(params_.strength_factor, s.stiffness,
+                                                           pp.delta_max_ratio * phi));
+            }
             s.damping = 2.0 * params_.damping_ratio * std::sqrt(s.stiffness * m_eq);
             bonds_.push_back(bnd);
           }
@@ -203,10 +214,14 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
   for (std::size_t k = 0; k < bonds_.size(); ++k) {
     Bond& b = bonds_[k];
     const auto [i, j] = ends_[k];
-    const BondForce f = bond_force(b.state,
-                                   {domain_.displacement(p.x[i], p.x[j]), p.v[i] - p.v[j], p.w[i],
-                                    p.w[j], p.radius[i], p.radius[j]},
-                                   dt);
+    const BondEnds e{domain_.displacement(p.x[i], p.x[j]),
+                     p.v[i] - p.v[j],
+                     p.w[i],
+                     p.w[j],
+                     p.radius[i],
+                     p.radius[j]};
+    const BondForce f =
+        parallel_ ? parallel_bond_force(b.state, pb_, e, dt) : bond_force(b.state, e, dt);
     if (f.broken) {
       if (owned_flag_[i]) {
         ++broken_of_[b.lo][f.by_tension ? 0 : 1];
@@ -231,6 +246,13 @@ void BondSet::add_forces(ParticleStore& p, const std::vector<std::int32_t>& /*ow
   }
   bonds_.resize(kept);
   ends_.resize(kept);
+}
+
+std::unordered_set<std::int64_t> BondSet::bonded_grains() const {
+  std::unordered_set<std::int64_t> out;
+  for (const Bond& b : bonds_) out.insert({b.lo, b.hi});
+  for (const Bond& b : incoming_) out.insert({b.lo, b.hi});
+  return out;
 }
 
 void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) {
@@ -286,7 +308,8 @@ void BondSet::take_particle_state(const std::unordered_set<std::int64_t>& leavin
         const BondState& s = b.state;
         words_of(g).insert(words_of(g).end(),
                            {static_cast<double>(b.lo), static_cast<double>(b.hi), s.length0,
-                            s.stiffness, s.strength, s.damping, s.shear.x, s.shear.y, s.shear.z});
+                            s.stiffness, s.strength, s.damping, s.shear.x, s.shear.y, s.shear.z,
+                            s.twist, s.bend.x, s.bend.y, s.bend.z});
       }
   for (auto it = broken_of_.begin(); it != broken_of_.end();)
     if (leaving.count(it->first)) {
@@ -298,6 +321,7 @@ void BondSet::take_particle_state(const std::unordered_set<std::int64_t>& leavin
 }
 
 void BondSet::put_particle_state(std::int64_t gid, std::span<const double> words) {
+  if (words.empty()) return; // a grain with no bonds and no breaks (a file's empty block)
   if (words.size() < 2 || (words.size() - 2) % kWords != 0)
     throw std::runtime_error("bond state of particle " + std::to_string(gid) + ": " +
                              std::to_string(words.size()) + " words do not make whole records");
@@ -310,11 +334,14 @@ void BondSet::put_particle_state(std::int64_t gid, std::span<const double> words
     Bond b;
     b.lo = static_cast<std::int64_t>(words[k]);
     b.hi = static_cast<std::int64_t>(words[k + 1]);
-    b.state = {words[k + 2],
-               words[k + 3],
-               words[k + 4],
-               words[k + 5],
-               {words[k + 6], words[k + 7], words[k + 8]}};
+    BondState& s = b.state;
+    s.length0 = words[k + 2];
+    s.stiffness = words[k + 3];
+    s.strength = words[k + 4];
+    s.damping = words[k + 5];
+    s.shear = {words[k + 6], words[k + 7], words[k + 8]};
+    s.twist = words[k + 9];
+    s.bend = {words[k + 10], words[k + 11], words[k + 12]};
     incoming_.push_back(b); // merged before the next use (a copy may already be here)
   }
 }

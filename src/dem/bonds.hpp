@@ -4,6 +4,7 @@
 #pragma once
 
 #include "dem/contact/bond_law.hpp"
+#include "dem/contact/parallel_bond_law.hpp"
 #include "dem/domain.hpp"
 #include "dem/force_contributor.hpp"
 #include "dem/materials.hpp"
@@ -11,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace pstac::dem {
@@ -40,7 +42,11 @@ struct BondCounts {
 // break is counted once, by the owner of the bond's lower-gid particle.
 class BondSet : public ForceContributor {
 public:
+  // The thesis' bonds (eqs. 10.1-10.6) with `params`; with `parallel` as well, parallel bonds
+  // of Potyondy & Cundall (params gives only the damping ratio).
   BondSet(Domain domain, MaterialTable materials, BondParams params);
+  BondSet(Domain domain, MaterialTable materials, BondParams params, ParallelBondParams parallel);
+  bool parallel() const { return parallel_; }
 
   // Bonds every owned particle to every particle (owned or ghost) whose centre lies within
   // distance_ratio (r_i + r_j) of its own (>= 1: touching or nearer). Collective only in that
@@ -66,6 +72,8 @@ public:
   // The breaks this rank counted (at the owner of the bond's lower-gid grain), in order: the
   // fracture of a tested sample. Rank-local; gather them for output.
   const std::vector<BondBreak>& breaks() const { return breaks_; }
+  // The grains with at least one intact bond that this rank holds (either end).
+  std::unordered_set<std::int64_t> bonded_grains() const;
   // The bonds this rank holds, in (lo, hi) order (for output and tests).
   const std::vector<Bond>& bonds() const { return bonds_; }
 
@@ -77,6 +85,8 @@ private:
   Domain domain_;
   MaterialTable materials_;
   BondParams params_;
+  bool parallel_ = false;
+  ParallelBondParams pb_;
   std::vector<Bond> bonds_;
   std::vector<Bond> incoming_; // from put_particle_state(), merged by sort_unique()
   std::vector<std::array<std::int32_t, 2>> ends_; // slots of each bond's lo and hi

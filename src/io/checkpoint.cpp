@@ -13,8 +13,9 @@ namespace pstac::io {
 namespace {
 
 // Format version: bump when the record layout (dem/particle_record.hpp) changes. 3: with a
-// checksum; 4: contact history of 9 words (the micro-slip branch state).
-constexpr std::int64_t kVersion = 4;
+// checksum; 4: contact history of 9 words (the micro-slip branch state); 5: bonds of 13 words
+// (the parallel bond's twist and bend).
+constexpr std::int64_t kVersion = 5;
 
 constexpr const char* kWhat = "pstac checkpoint";
 

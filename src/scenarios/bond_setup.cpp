@@ -3,8 +3,10 @@
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <limits>
 #include <memory>
 
 namespace pstac::scenarios {
@@ -33,8 +35,72 @@ void add_bond_schema(config::Schema& schema) {
       config::key("damping_ratio", Type::Real, Dim::None, "0",
                   "Dashpot on the bond's normal and shear rates (0: undamped, the thesis).", 0.0,
                   10.0),
+      config::choice("model", {"thesis", "parallel"}, "thesis",
+                     "thesis: eqs. 10.1-10.6 (stiffness_factor, strength_factor); parallel: "
+                     "Potyondy & Cundall's (2004) parallel bond with bending and twisting "
+                     "moments (radius_factor, modulus, stiffness_ratio, tensile_strength, "
+                     "shear_strength; needs [simulation] rotation = on)."),
+      config::key("radius_factor", Type::Real, Dim::None, "1",
+                  "parallel: bond radius over the smaller grain's radius.", 1e-3, 10.0),
+      config::key("modulus", Type::Real, Dim::Pressure, "0",
+                  "parallel: bond modulus E_c; normal stiffness per area E_c / (r_i + r_j).", 0.0,
+                  1e15),
+      config::key("stiffness_ratio", Type::Real, Dim::None, "2.5",
+                  "parallel: normal over shear stiffness.", 1e-3, 1e3),
+      config::key("tensile_strength", Type::Real, Dim::Pressure, "0",
+                  "parallel: the bond breaks when its peak tensile stress reaches this.", 0.0,
+                  1e15),
+      config::key("shear_strength", Type::Real, Dim::Pressure, "0",
+                  "parallel: ... or its peak shear stress this.", 0.0, 1e15),
   };
 }
+
+namespace {
+
+// The smallest grain the inserters make: the stiffest, lightest bond is between two of them.
+std::pair<double, double> smallest_grain(const dem::Solver& solver) {
+  double r = std::numeric_limits<double>::infinity(), rho = 0.0;
+  for (const auto& ins : solver.inserters())
+    if (0.5 * ins.spec().sizes.min_diameter() < r) {
+      r = 0.5 * ins.spec().sizes.min_diameter();
+      rho = ins.spec().density;
+    }
+  return {r, rho};
+}
+
+dem::ParallelBondParams parallel_params(const config::Config& cfg, const dem::Solver& solver) {
+  dem::ParallelBondParams pb;
+  pb.radius_factor = cfg.real("bonds", "radius_factor");
+  pb.modulus = cfg.real("bonds", "modulus");
+  pb.stiffness_ratio = cfg.real("bonds", "stiffness_ratio");
+  pb.tensile_strength = cfg.real("bonds", "tensile_strength");
+  pb.shear_strength = cfg.real("bonds", "shear_strength");
+  for (const char* k : {"modulus", "tensile_strength", "shear_strength"})
+    if (!(cfg.real("bonds", k) > 0.0))
+      throw InputError(cfg.where("bonds", k) + ": model = parallel needs it > 0");
+  if (!solver.settings().rotation)
+    throw InputError(cfg.where("simulation", "rotation") +
+                     ": the parallel bond's moments turn the grains: set rotation = on");
+  // The bond is a spring beside the contact's: its period must be resolved by the step too.
+  const auto [r, rho] = smallest_grain(solver);
+  if (std::isfinite(r) && rho > 0.0) {
+    const double m = rho * 4.0 / 3.0 * dem::kPi * r * r * r;
+    const double t_bond = dem::kPi * std::sqrt(0.5 * m / dem::parallel_bond_stiffness(pb, r, r));
+    const double dt = solver.settings().dt;
+    const double most =
+        cfg.user_set("simulation", "timestep") ? 0.1 : cfg.real("simulation", "timestep_fraction");
+    if (dt > most * t_bond + 1e-30)
+      throw InputError(fmt::format("{}: the parallel bonds between the smallest grains vibrate "
+                                   "with a half period of {:.4g} s; the time step {:.4g} s is "
+                                   "{:.3g} of it, above timestep_fraction {:.3g}: give "
+                                   "[simulation] timestep = {:.3g} s or a smaller modulus",
+                                   cfg.where("bonds", "modulus"), t_bond, dt, dt / t_bond, most,
+                                   most * t_bond));
+  }
+  return pb;
+}
+
+} // namespace
 
 BondSchedule build_bonds(const config::Config& cfg, dem::Solver& solver, std::string& backend) {
   BondSchedule s;
@@ -56,7 +122,13 @@ BondSchedule build_bonds(const config::Config& cfg, dem::Solver& solver, std::st
   p.stiffness_factor = cfg.real("bonds", "stiffness_factor");
   p.strength_factor = cfg.real("bonds", "strength_factor");
   p.damping_ratio = cfg.real("bonds", "damping_ratio");
-  auto set = std::make_unique<dem::BondSet>(solver.domain(), solver.materials(), p);
+  std::unique_ptr<dem::BondSet> set;
+  if (cfg.string("bonds", "model") == "parallel") {
+    const dem::ParallelBondParams pb = parallel_params(cfg, solver);
+    set = std::make_unique<dem::BondSet>(solver.domain(), solver.materials(), p, pb);
+  } else {
+    set = std::make_unique<dem::BondSet>(solver.domain(), solver.materials(), p);
+  }
   s.set = set.get();
   solver.add_contributor(std::move(set));
   s.pending = true;

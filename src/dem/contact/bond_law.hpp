@@ -26,6 +26,10 @@ struct BondState {
   double strength = 0.0;  // σ_bond,ij (N)
   double damping = 0.0;   // dashpot coefficient (N s/m)
   Vec3 shear{};           // Δ_bond,t (m)
+  // Parallel bonds only: the ends' relative rotation about the line of centres (twist, rad)
+  // and across it (bend, rad, kept in the tangent plane like the shear).
+  double twist = 0.0;
+  Vec3 bend{};
 };
 
 // Eq. 10.1: K_bond = γ K_n, with K_n the pair's normal stiffness (eq. 10.2).
@@ -61,6 +65,35 @@ struct BondEnds {
   double r_i = 0.0, r_j = 0.0;
 };
 
+// The bond's frame this step: the unit line of centres n (from j to i), the centres' distance
+// d and their distances a_i, a_j from the bond point, and the velocity of i's end relative to
+// j's at that point, split along n (vn) and across it (vt). The bond point splits the line in
+// the ratio of the radii, so a pair turning rigidly (spins equal to its orbital rate) has vt 0.
+struct BondFrame {
+  Vec3 n, vt;
+  double d = 0.0, a_i = 0.0, a_j = 0.0, vn = 0.0;
+};
+
+PSTAC_HD BondFrame bond_frame(const BondEnds& e) {
+  BondFrame f;
+  f.d = norm(e.dx);
+  f.n = e.dx * (1.0 / f.d);
+  f.a_i = f.d * e.r_i / (e.r_i + e.r_j);
+  f.a_j = f.d - f.a_i;
+  // i's point at -a_i n, j's at +a_j n.
+  const Vec3 v = e.v_rel + cross(e.w_i, f.n * (-f.a_i)) - cross(e.w_j, f.n * f.a_j);
+  f.vn = dot(v, f.n);
+  f.vt = v - f.n * f.vn;
+  return f;
+}
+
+// The shear force at the bond point and its torques about the two centres (ends of f).
+PSTAC_HD void add_shear_force(BondForce& out, const BondFrame& f, const Vec3& shear_force) {
+  out.force += shear_force;
+  out.torque_i += cross(f.n * (-f.a_i), shear_force);
+  out.torque_j += cross(f.n * f.a_j, shear_force * -1.0);
+}
+
 // The bond's force this step, eqs. 10.5-10.6 (bond terms): -K_bond Δ_bond,n along the line of
 // centres plus -K_bond Δ_bond,t across it; Δ_bond,t integrates the tangential relative velocity
 // of the two ends at the bond's point over the step. With the thesis' grains (no rotation,
@@ -72,16 +105,10 @@ struct BondEnds {
 // the two, and alone once the bond is broken.
 PSTAC_HD BondForce bond_force(BondState& b, const BondEnds& e, double dt) {
   BondForce out;
-  const double d = norm(e.dx);
-  const Vec3 n = e.dx * (1.0 / d);
-  const double a_i = d * e.r_i / (e.r_i + e.r_j), a_j = d - a_i; // centres to the bond point
-  // Velocity of i's end relative to j's at the bond point (i's point at -a_i n, j's at +a_j n).
-  const Vec3 v = e.v_rel + cross(e.w_i, n * (-a_i)) - cross(e.w_j, n * a_j);
-  const double vn = dot(v, n);
-  const Vec3 vt = v - n * vn;
-  rotate_into_tangent_plane(b.shear, n);
-  b.shear += vt * dt;
-  out.stretch = d - b.length0;
+  const BondFrame f = bond_frame(e);
+  rotate_into_tangent_plane(b.shear, f.n);
+  b.shear += f.vt * dt;
+  out.stretch = f.d - b.length0;
   const double s2 = out.stretch * out.stretch, t2 = norm2(b.shear);
   const double k = b.stiffness;
   if (k * k * (s2 + t2) >= b.strength * b.strength) {
@@ -89,10 +116,8 @@ PSTAC_HD BondForce bond_force(BondState& b, const BondEnds& e, double dt) {
     out.by_tension = out.stretch > 0.0 && s2 >= t2;
     return out;
   }
-  const Vec3 shear_force = b.shear * (-k) - vt * b.damping;
-  out.force = n * (-k * out.stretch - b.damping * vn) + shear_force;
-  out.torque_i = cross(n * (-a_i), shear_force);
-  out.torque_j = cross(n * a_j, shear_force * -1.0);
+  out.force = f.n * (-k * out.stretch - b.damping * f.vn);
+  add_shear_force(out, f, b.shear * (-k) - f.vt * b.damping);
   return out;
 }
 

@@ -238,3 +238,154 @@ TEST_CASE("a bonded cantilever: Euler-Bernoulli with rotation, a shear beam with
     CHECK(-tip == Approx(expected_tip).epsilon(rotation ? 0.05 : 0.01));
   }
 }
+
+// The parallel bond (Potyondy & Cundall 2004), from its formulas: R̄ = λ̄ min(r), A = π R̄²,
+// I = π R̄⁴ / 4, J = 2 I, k̄_n = Ē / (r_i + r_j), k̄_s = k̄_n / ratio; peak stresses
+// σ = F_n / A + |M_b| R̄ / I and τ = |F_s| / A + |M_t| R̄ / J.
+namespace {
+
+ParallelBondParams rock_parallel() {
+  ParallelBondParams p;
+  p.radius_factor = 0.8;
+  p.modulus = 1e8;
+  p.stiffness_ratio = 2.5;
+  p.tensile_strength = 2e6;
+  p.shear_strength = 3e6;
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("a parallel bond breaks at its strength in tension, shear, bending and twist, never "
+          "in compression",
+          "[dem][bonds][parallel]") {
+  const ParallelBondParams p = rock_parallel();
+  const double rb = 0.8 * kR, area = kPiTest * rb * rb, inertia = kPiTest * std::pow(rb, 4) / 4;
+  const double kn = p.modulus / (2 * kR);
+  const double d0 = 1.02 * 2.0 * kR, dt = 1e-7;
+  enum Load { Pull, Shear, Bend, Twist, Push };
+  for (const Load load : {Pull, Shear, Bend, Twist, Push}) {
+    INFO("load " << static_cast<int>(load));
+    BondState b;
+    b.length0 = d0;
+    b.stiffness = parallel_bond_stiffness(p, kR, kR);
+    CHECK(b.stiffness == Approx(kn * area).epsilon(1e-14));
+    // i moves at a steady rate (j stays at the origin), or the two turn at opposite rates
+    // about y (bend) or x (twist), which leaves the bond point's ends together: a pure moment.
+    const double v = 1e-3, w = 1.0;
+    Vec3 xi{d0, 0.0, 0.0};
+    BondForce f;
+    double peak_force = 0.0, peak_moment = 0.0;
+    long steps = 0;
+    for (; steps < 2000000; ++steps) {
+      const Vec3 vel = load == Pull    ? Vec3{v, 0, 0}
+                       : load == Push  ? Vec3{-v, 0, 0}
+                       : load == Shear ? Vec3{0, v, 0}
+                                       : Vec3{};
+      const Vec3 spin = load == Bend ? Vec3{0, w, 0} : load == Twist ? Vec3{w, 0, 0} : Vec3{};
+      xi += vel * dt;
+      f = parallel_bond_force(b, p, {xi, vel, spin, spin * -1.0, kR, kR}, dt);
+      if (f.broken) break;
+      // Sheared, the bond also stretches a little (the line of centres tilts): its strength
+      // bounds the shear part, across the line.
+      const Vec3 n = xi * (1.0 / norm(xi));
+      const Vec3 part = load == Shear ? f.force - n * dot(f.force, n) : f.force;
+      peak_force = std::max(peak_force, norm(part));
+      peak_moment = std::max(peak_moment, norm(f.torque_i));
+      if (load == Push && d0 - xi.x > 0.2 * d0) break;
+    }
+    if (load == Push) {
+      CHECK_FALSE(f.broken); // squeezed by a fifth of its length and still whole
+      continue;
+    }
+    REQUIRE(f.broken);
+    CHECK(f.by_tension == (load == Pull || load == Bend));
+    INFO("steps " << steps << ", peak force " << peak_force << " N, peak moment " << peak_moment);
+    switch (load) {
+    case Pull:
+      CHECK(peak_force == Approx(p.tensile_strength * area).epsilon(1e-3));
+      break;
+    case Shear:
+      CHECK(peak_force == Approx(p.shear_strength * area).epsilon(1e-3));
+      break;
+    case Bend:
+      CHECK(peak_moment == Approx(p.tensile_strength * inertia / rb).epsilon(1e-3));
+      break;
+    case Twist:
+      CHECK(peak_moment == Approx(p.shear_strength * 2 * inertia / rb).epsilon(1e-3));
+      break;
+    default:
+      break;
+    }
+  }
+}
+
+TEST_CASE("a chain of parallel-bonded grains bends like an Euler-Bernoulli cantilever",
+          "[dem][bonds][parallel][beam]") {
+  ensure_mpi();
+  // One chain of 22 grains at spacing s = 1.02 diameters along x, the first two fixed, under a
+  // weak gravity: each bond is a beam element of bending stiffness k̄_n I per radian, so
+  // EI = k̄_n I s, and of shear stiffness GA = k̄_s A s; the tip deflects
+  // q L^4 / (8 EI) + q L^2 / (2 GA) with q = m g / s, L = 20 s.
+  const ParallelBondParams p = rock_parallel();
+  const double s_ = 1.02 * 2.0 * kR;
+  const int layers = 22, clamp = 2;
+  const double g = 2.0, m = grain_mass();
+  const double rb = 0.8 * kR, area = kPiTest * rb * rb, inertia = kPiTest * std::pow(rb, 4) / 4;
+  const double kn = p.modulus / (2 * kR), ks = kn / p.stiffness_ratio;
+  const double ei = kn * inertia * s_, ga = ks * area * s_;
+  const double q = m * g / s_, len = (layers - clamp) * s_;
+  const double expected_tip = q * std::pow(len, 4) / (8.0 * ei) + q * len * len / (2.0 * ga);
+  const double period = 2.0 * kPiTest / (3.516 * std::sqrt(ei / (m / s_ * std::pow(len, 4))));
+  SolverSettings st;
+  st.gravity = {0, 0, -g};
+  st.rotation = true;
+  st.skin = 0.2 * kR;
+  st.dt = 0.02 * kPiTest * std::sqrt(0.5 * m / (kn * area));
+  Domain dom;
+  dom.lo = {-2e-3, -2e-3, -6e-3};
+  dom.hi = {layers * s_ + 2e-3, 2e-3, 2e-3};
+  Solver solver(MPI_COMM_SELF, dom, rock_table(), {}, st);
+  BondParams bp;
+  bp.damping_ratio = 0.3;
+  auto owned_bonds = std::make_unique<BondSet>(dom, rock_table(), bp, p);
+  BondSet* bonds = owned_bonds.get();
+  solver.add_contributor(std::move(owned_bonds));
+  for (int ix = 0; ix < layers; ++ix)
+    solver.particles.add(ix, {(ix + 0.5) * s_, 0.0, 0.0}, kR, kRho, 0, ix < clamp ? kFixed : 0u);
+  solver.step();
+  REQUIRE(bonds->bond(solver.particles, 1.1) == layers - 1);
+  const auto& P = solver.particles;
+  double tip = 0.0;
+  long samples = 0;
+  for (long k = 0; k * st.dt < 12.0 * period; ++k) {
+    solver.step();
+    if (k * st.dt >= 8.0 * period) {
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.gid[i] == layers - 1) tip += P.x[i].z;
+      ++samples;
+    }
+  }
+  tip /= static_cast<double>(samples);
+  bonds->reduce(MPI_COMM_SELF);
+  INFO("tip deflection " << -tip * 1e6 << " um, Euler-Bernoulli with shear " << expected_tip * 1e6
+                         << " um; period " << period << " s, dt " << st.dt << " s");
+  CHECK(bonds->counts().broken_tension + bonds->counts().broken_shear == 0);
+  // A chain of 20 rigid links joined by bending springs deflects more than the continuum by
+  // terms of order 1/N: 5 %.
+  CHECK(-tip == Approx(expected_tip).epsilon(0.05));
+}
+
+TEST_CASE("a grain without bonds travels as an empty block, which restores to nothing",
+          "[dem][bonds]") {
+  // Checkpoints and sample files write a block per grain and contributor; a loose grain's bond
+  // block is empty, and reading it back must not fail (it did before).
+  Domain dom;
+  dom.lo = {-1e-3, -1e-3, -1e-3};
+  dom.hi = {1e-3, 1e-3, 1e-3};
+  BondSet bonds(dom, rock_table(), BondParams{});
+  CHECK_NOTHROW(bonds.put_particle_state(7, std::span<const double>{}));
+  const std::vector<double> cut = {0.0};
+  CHECK_THROWS(bonds.put_particle_state(7, cut)); // a damaged block still is an error
+  CHECK(bonds.bonds().empty());
+}
