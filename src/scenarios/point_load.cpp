@@ -39,6 +39,7 @@ struct LoadRow {
 struct Result {
   std::vector<LoadRow> curve;
   bool failed = false;
+  bool dropping = false;   // the load is below the failure threshold (at the last sample)
   LoadRow peak{};          // the row of the largest load
   long broken_before = 0;  // bonds broken before loading (release, relaxation)
   long bonds_at_start = 0; // intact when loading began
@@ -244,11 +245,13 @@ Result run_point_load(const config::Config& cfg, const RunContext& ctx) {
     if (!low) low_since = -1.0;
     if (low && low_since < 0.0) low_since = travel;
     r.failed = low && travel - low_since >= s.confirm_displacement;
+    r.dropping = low; // a drop still under way when the travel ends counts too
     return r.failed;
   };
   io::Summary summary;
   const DemRunResult run = run_dem(cfg, ctx, s.dem, dir, summary, after_step, stop_when);
   r.wall_seconds = run.wall_seconds;
+  r.failed = r.failed || r.dropping;
   if (std::isinf(t_load))
     throw InputError(fmt::format("{}: the run ended at t = {:.4g} s, before the test began "
                                  "(t = {:.4g} s)",

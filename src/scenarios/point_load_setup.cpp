@@ -2,6 +2,7 @@
 
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
+#include "dem/local_damping.hpp"
 #include "io/collective_error.hpp"
 #include "mesh/generators.hpp"
 #include "mesh/generators_solids.hpp"
@@ -52,14 +53,21 @@ void add_point_load_schema(config::Schema& schema) {
                   "Material of the two platens."),
       real("compaction_speed", Dim::Velocity, "50mm/s", "Speed of the piston pressing the fill.",
            1e-9, 1e3),
-      real("hold_time", Dim::Time, "10ms", "Piston held at core_height before bonding.", 0.0, 1e3),
+      real("hold_time", Dim::Time, "10ms",
+           "Piston held at core_height; at its end the grains are bonded.", 0.0, 1e3),
       real("release_time", Dim::Time, "10ms",
-           "After bonding, piston and floor back off by release_gap over this time; then the "
-           "mould is retired (touches nothing).",
+           "Then piston and floor back off by release_gap over this time; at its end the mould "
+           "(tube, floor, piston) is retired: it touches nothing.",
            1e-9, 1e3),
       real("release_gap", Dim::Length, "0", "How far they back off (0: the largest diameter).", 0.0,
            1.0),
-      real("relax_time", Dim::Time, "10ms", "The free sample settles before the test.", 0.0, 1e3),
+      real("prep_damping", Dim::None, "0.7",
+           "Local damping (each force component reduced by this fraction of its size against "
+           "the motion, as PFC's default) until the test begins: the sample comes to rest "
+           "instead of ringing; the test itself is undamped.",
+           0.0, 0.99),
+      real("relax_time", Dim::Time, "10ms", "The free, bonded core settles before the test.", 0.0,
+           1e3),
       real("tip_radius", Dim::Length, "5mm", "Platen tip radius (ASTM D5731: 5 mm).", 1e-6, 1.0),
       real("cone_angle", Dim::Angle, "60deg", "Platen cone's included angle (ASTM D5731: 60°).",
            0.01, 3.1),
@@ -75,11 +83,13 @@ void add_point_load_schema(config::Schema& schema) {
            "quasi-static only while the peak load does not depend on it (docs/point_load.md).",
            1e-12, 1e3),
       real("max_displacement", Dim::Length, "0",
-           "The test ends without failure after this travel (0: 20 % of the core's size "
-           "along the loading axis).",
+           "The test ends without failure after this travel (0: 30 % of the core's "
+           "height).",
            0.0, 1.0),
       real("load_drop", Dim::None, "0.5",
-           "Failure: the load falls below (1 - load_drop) times its peak so far.", 0.01, 0.99),
+           "Failure: the load falls below (1 - load_drop) times its peak so far (or is still "
+           "below it when the travel ends).",
+           0.01, 0.99),
       real("confirm_displacement", Dim::Length, "0",
            "... and stays below it while the platen travels this far (0: a quarter of the "
            "largest diameter), so that a grain chipped off under a tip is not failure.",
@@ -154,6 +164,8 @@ void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out,
   const double t0 = solver.inserters().front().spec().start;
   auto& T = out.times;
   T.compaction_end = t0 + (top - (base.z + H)) / speed;
+  // Bonded under the compaction's stress at the end of the hold (the bonds then carry what the
+  // contacts give back on release, like PFC's locked-in stress); released after.
   T.bond = T.compaction_end + cfg.real(kS, "hold_time");
   T.release_end = T.bond + cfg.real(kS, "release_time");
   T.load_start = T.release_end + cfg.real(kS, "relax_time");
@@ -268,6 +280,9 @@ void build_here(const config::Config& cfg, MPI_Comm comm, PointLoadSetup& out) {
     out.dem.bonds.pending = false;
   }
   add_platens(cfg, fill, out, comm);
+  // Last, so that it damps each grain's whole force.
+  out.dem.solver->add_contributor(
+      std::make_unique<dem::LocalDamping>(cfg.real(kS, "prep_damping"), out.times.load_start));
   const double given = cfg.real("simulation", "duration");
   // The longest test: approach from the start positions, then max_displacement.
   const double longest = out.times.load_start +
@@ -287,10 +302,13 @@ PointLoadSetup build_point_load(const config::Config& cfg, MPI_Comm comm) {
 }
 
 double plan_loading(PointLoadSetup& s, const dem::Solver& solver) {
-  // The free sample's extent along the loading axis, measured from the centre.
+  // The free sample's extent along the loading axis, measured from the centre, over its
+  // bonded grains: a loose grain floating off (no gravity) is not the core's face.
   double ext[2] = {-std::numeric_limits<double>::infinity(),
                    -std::numeric_limits<double>::infinity()};
+  const std::unordered_set<std::int64_t> bonded = s.dem.bonds.set->bonded_grains();
   for (const std::int32_t i : solver.owned_indices()) {
+    if (!bonded.count(solver.particles.gid[i])) continue;
     const double u = dot(solver.particles.x[i] - s.centre, s.axis);
     const double r = solver.particles.radius[i];
     ext[0] = std::max(ext[0], r - u); // towards the moving platen (-axis)

@@ -38,6 +38,8 @@ if(TARGET pstac)
   pstac_script_test("cli/bonded_drop" check_bonded_drop.sh bonded_drop mpi 300)
   # scenario = point_load on a small core: mould run, sample file, 1 and 2 ranks from it (20 s).
   pstac_script_test("cli/point_load" check_point_load.sh point_load mpi 300)
+  # Is the point-load example's rate quasi-static? Four cores at 2 and 0.5 mm/s (long, ~4 min).
+  pstac_script_test("long/point_load_rate" check_point_load_rate.sh point_load_rate long 1200)
   # The small spreading design, one command to map PNGs with an active-learning round (long).
   pstac_script_test("long/spreading_map" check_spreading_map.sh spreading_map long 1800)
   # The same through a real one-node Slurm (array + dependent gather); needs root to start it.

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# scenario = point_load end to end on a small core (18 x 11.5 mm of 2 mm grains, about 400):
+# scenario = point_load end to end on config/point-load.ini (18 x 11.5 mm of 1.5 mm grains, about
+# 880, parallel bonds):
 # the mould run writes its sample and a load curve; the same test from the sample file on 1 and
 # 2 ranks gives the same curve bit for bit; P, D, I_s and sigma_c agree with eqs. 10.8-10.9;
-# the peak load is the same at 0.5 and 2 mm/s (quasi-static); the plot script draws it; a sample
-# from another mould is refused.
+# the plot script draws it; a sample from another mould is refused. (The loading rate:
+# long/point_load_rate.)
 # Usage: check_point_load.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -13,20 +14,13 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 fail=0
-small=(--set insert.core.radius=9mm --set insert.core.height=30mm --set point_load.core_height=11.5mm
-  --set output.snapshot_interval=0 --set point_load.loading_rate=5mm/s)
+small=(--set output.snapshot_interval=0 --set point_load.loading_rate=5mm/s)
 "$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/point-load.ini" "${small[@]}" \
   --set output.dir=made >made.log 2>&1 || { echo "FAIL  the mould run: $(tail -3 made.log)"; fail=1; }
 for n in 1 2; do
   "$mpiexec" --oversubscribe -n $n "$exe" "$src/config/point-load.ini" "${small[@]}" \
     --set point_load.sample=made/sample.h5 --set output.dir=from$n >from$n.log 2>&1 ||
     { echo "FAIL  the test from the sample on $n rank(s): $(tail -3 from$n.log)"; fail=1; }
-done
-# The loading rate: from the same sample at the thesis-like 0.5 mm/s and at the example's 2 mm/s.
-for r in 0.5 2; do
-  "$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/point-load.ini" "${small[@]}" \
-    --set point_load.sample=made/sample.h5 --set point_load.loading_rate=${r}mm/s \
-    --set output.dir=rate$r >rate$r.log 2>&1 || { echo "FAIL  loading at $r mm/s: $(tail -3 rate$r.log)"; fail=1; }
 done
 "$py" - <<'PY' || fail=1
 import csv, json
@@ -41,13 +35,13 @@ s = json.load(open("made/summary.json"))
 pl = {k[len("point_load."):]: v for k, v in s.items() if k.startswith("point_load.")} or s["point_load"]
 P, D, Is, k = pl["failure_load_N"], pl["platen_distance_m"], pl["strength_index_Pa"], pl["k_factor"]
 c = curve("made")
-check(len(c) > 20 and P > 0 and abs(max(float(r["load"]) for r in c) - P) <= 1e-8 * P,
-      f"the mould run: {len(c)} load rows, peak P = {P:.4g} N (the curve's largest load)")
+check(len(c) > 20 and P > 0 and abs(max(float(r["load"]) for r in c) - P) <= 1e-8 * P and pl["failed"],
+      f"the mould run: {len(c)} load rows, failed at P = {P:.4g} N (the curve's largest load)")
 check(abs(Is - P / D**2) <= 1e-12 * Is and abs(pl["ucs_Pa"] - k * Is) <= 1e-12 * pl["ucs_Pa"],
       f"I_s = P/D^2 = {Is:.4g} Pa with D = {D * 1e3:.4g} mm, sigma_c = k I_s = {pl['ucs_Pa']:.4g} Pa (k = {k})")
 D0 = float(c[0]["platen_distance"]) + float(c[0]["displacement"])  # at the start of loading
 track = max(abs(D0 - float(r["displacement"]) - float(r["platen_distance"])) for r in c)
-check(abs(D0 - 11.5e-3) < 0.1 * 11.5e-3 and track < 1e-9 and pl["bonds_at_loading"] > 1000,
+check(abs(D0 - 11.5e-3) < 0.1 * 11.5e-3 and track < 1e-9 and pl["bonds_at_loading"] > 2000,
       f"D starts at {D0 * 1e3:.4g} mm (the core height 11.5 mm and the clearances) and shrinks by the travel (to {track:.1e} m); {pl['bonds_at_loading']} bonds when loading began")
 frac = list(csv.DictReader(l for l in open("made/fracture.csv") if not l.startswith("#")))
 b = s["bonds"] if "bonds" in s else {k[6:]: v for k, v in s.items() if k.startswith("bonds.")}
@@ -57,10 +51,6 @@ c1, c2 = curve("from1"), curve("from2")
 check(len(c1) > 20 and c1 == c2, f"from the sample file: 1 and 2 ranks give the same {len(c1)} rows bit for bit")
 p1 = max(float(r["load"]) for r in c1)
 check(abs(p1 - P) <= 0.1 * P, f"the test from the sample peaks at {p1:.4g} N against the mould run's {P:.4g} N (within 10 %: the same sample, time shifted)")
-# Quasi-static: 4 x the rate changes the peak by less than 5 % (measured: about 3 %; 8 mm/s
-# gives 30 % more, docs/point_load.md).
-slow, fast = (max(float(r["load"]) for r in curve(f"rate{x}")) for x in ("0.5", "2"))
-check(abs(fast - slow) <= 0.05 * slow, f"peak load at 2 mm/s {fast:.4g} N against {slow:.4g} N at 0.5 mm/s ({100 * (fast / slow - 1):+.1f} %, within 5 %)")
 raise SystemExit(0 if ok else 1)
 PY
 "$py" "$src/scripts/plot_point_load.py" made >plot.log 2>&1 && [[ -s made/point_load.png ]] &&
