@@ -1,5 +1,6 @@
 #include "scenarios/registry.hpp"
 
+#include "scenarios/drilling.hpp"
 #include "scenarios/impact.hpp"
 #include "scenarios/pile.hpp"
 #include "scenarios/point_load.hpp"
@@ -77,6 +78,8 @@ std::vector<ScenarioInfo>& registry() {
       {"point_load", "ASTM D5731 point-load test of a bonded core: P, I_s and sigma_c",
        &point_load_schema, &point_load_run, point_load_outputs(), &point_load_measure,
        &point_load_check},
+      {"drilling", "a drag bit under a weight on bit drills a bonded core: RoP, torque, MSE",
+       &drilling_schema, &drilling_run, drilling_outputs(), &drilling_measure},
   };
   return list;
 }

@@ -38,8 +38,12 @@ if(TARGET pstac)
   pstac_script_test("cli/bonded_drop" check_bonded_drop.sh bonded_drop mpi 300)
   # scenario = point_load on a small core: mould run, sample file, 1 and 2 ranks from it (20 s).
   pstac_script_test("cli/point_load" check_point_load.sh point_load mpi 300)
-  # Is the point-load example's rate quasi-static? Four cores at 2 and 0.5 mm/s (long, ~4 min).
+  # Is the point-load example's rate quasi-static? Eight cores at 2 and 0.5 mm/s (long, ~8 min).
   pstac_script_test("long/point_load_rate" check_point_load_rate.sh point_load_rate long 1200)
+  # scenario = drilling: a Castlegate-strength core drilled at 60 N (about 40 s).
+  pstac_script_test("cli/drilling" check_drilling.sh drilling mpi 400)
+  # The thesis' WoB trend: three cores at 60 and 30 N (long, about 5 minutes).
+  pstac_script_test("long/drilling_wob" check_drilling_wob.sh drilling_wob long 1800)
   # The small spreading design, one command to map PNGs with an active-learning round (long).
   pstac_script_test("long/spreading_map" check_spreading_map.sh spreading_map long 1800)
   # The same through a real one-node Slurm (array + dependent gather); needs root to start it.

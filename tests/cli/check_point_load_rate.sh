@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Is config/point-load.ini's loading rate (2 mm/s, 10 x the thesis' 0.2 mm/s) quasi-static?
-# Four cores (seeds 1-4) are each made and tested at 2 mm/s, and the same core is tested again
+# Eight cores (seeds 1-8) are each made and tested at 2 mm/s, and the same core is tested again
 # from its sample file at 0.5 mm/s. The paired relative difference of the failure loads must be
-# consistent with zero: its 99 % confidence interval (Student t, 3 degrees of freedom) holds 0.
-# A rate effect like 8 mm/s's (+34 % on the thesis-law core) would not pass. About 4 minutes.
+# consistent with zero: its 99 % confidence interval (Student t, 7 degrees of freedom) holds 0.
+# The cores' failure loads scatter by 6-14 %, so the interval is about +-21 % wide: a rate
+# effect like 8 mm/s's on the thesis-law core (+34 %) would not pass. About 8 minutes.
 # Usage: check_point_load_rate.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -13,7 +14,7 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 fail=0
-for seed in 1 2 3 4; do
+for seed in 1 2 3 4 5 6 7 8; do
   common=(--set simulation.seed=$seed --set output.snapshot_interval=0)
   "$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/point-load.ini" "${common[@]}" \
     --set output.dir=s$seed-2 >s$seed-2.log 2>&1 || { echo "FAIL  seed $seed at 2 mm/s: $(tail -3 s$seed-2.log)"; fail=1; }
@@ -26,13 +27,13 @@ import json, math
 def load(d):
     s = json.load(open(f"{d}/summary.json"))
     return s.get("point_load.failure_load_N", s.get("point_load", {}).get("failure_load_N"))
-fast = [load(f"s{k}-2") for k in (1, 2, 3, 4)]
-slow = [load(f"s{k}-0.5") for k in (1, 2, 3, 4)]
+fast = [load(f"s{k}-2") for k in range(1, 9)]
+slow = [load(f"s{k}-0.5") for k in range(1, 9)]
 rel = [s / f - 1 for s, f in zip(slow, fast)]
 n = len(rel)
 mean = sum(rel) / n
 se = math.sqrt(sum((r - mean) ** 2 for r in rel) / (n - 1) / n)
-t99 = 5.841  # Student t, two-sided 99 %, 3 degrees of freedom
+t99 = 3.499  # Student t, two-sided 99 %, 7 degrees of freedom
 lo, hi = mean - t99 * se, mean + t99 * se
 print("       P at 2 mm/s:   " + ", ".join(f"{p:.4g}" for p in fast) + " N")
 print("       P at 0.5 mm/s: " + ", ".join(f"{p:.4g}" for p in slow) + " N")

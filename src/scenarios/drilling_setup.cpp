@@ -1,0 +1,231 @@
+#include "scenarios/drilling_setup.hpp"
+
+#include "core/config/schema_keys.hpp"
+#include "core/error.hpp"
+#include "io/collective_error.hpp"
+#include "io/sample_file.hpp"
+#include "mesh/generators.hpp"
+#include "mesh/generators_bit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <unordered_set>
+
+namespace pstac::scenarios {
+
+namespace {
+
+constexpr const char* kS = "drilling";
+
+using config::Dim;
+using config::Type;
+
+config::KeySpec real(std::string name, Dim dim, std::string def, std::string help,
+                     double lo = -1e300, double hi = 1e300) {
+  return config::key(std::move(name), Type::Real, dim, std::move(def), std::move(help), lo, hi);
+}
+
+} // namespace
+
+void add_drilling_schema(config::Schema& schema) {
+  make_duration_optional(schema, "drilling: 0 (default) runs until the bit reaches target_depth "
+                                 "or max_time; a value > 0 caps it.");
+  auto& s = schema.section(kS);
+  s.required = true;
+  s.help = "A drag bit pressed by a constant weight on bit (WoB) and turning at rpm drills a "
+           "bonded core (a point_load sample.h5) held in a sleeve (thesis ch. 11): depth "
+           "against time, rate of penetration, torque, mechanical specific energy, cuttings. "
+           "See docs/drilling.md.";
+  s.keys = {
+      config::required(config::key("sample", Type::String, Dim::None, "",
+                                   "The core: a sample.h5 written by a point_load run of the "
+                                   "same fill (relative to the working directory).")),
+      config::required(real("wob", Dim::Force, "",
+                            "Weight on bit: the constant load pressing the bit down (> 0).")),
+      real("rpm", Dim::AngularVelocity, "300rpm", "Bit speed (thesis: 300 rpm).", 0.0, 1e5),
+      real("bit_diameter", Dim::Length, "0", "Diameter of the bit's face (0: 40 % of the core's).",
+           0.0, 1.0),
+      config::key("blades", Type::Integer, Dim::None, "3", "Radial blades on the face.", 1, 64),
+      real("blade_width", Dim::Length, "0", "Blade width (0: a third of a grain diameter).", 0.0,
+           1.0),
+      real("blade_height", Dim::Length, "0",
+           "Blade height below the face (0: one grain "
+           "diameter).",
+           0.0, 1.0),
+      real("bit_length", Dim::Length, "10mm", "Length of the bit's body above its face.", 1e-6,
+           1.0),
+      real("bit_mass", Dim::Mass, "0.1kg",
+           "Mass of the moving bit and spindle: with the WoB constant it sets how fast the bit "
+           "follows the rock (it bounces on it at the rock's stiffness).",
+           1e-9, 1e6),
+      real("bit_start", Dim::Length, "0",
+           "Height of the blades' edges above the core's top at the start (0: a tenth of a "
+           "grain diameter); below the top is an error.",
+           -1.0, 1.0),
+      real("target_depth", Dim::Length, "0",
+           "The run ends when the bit has drilled this deep below the top (0: a quarter of the "
+           "core's height).",
+           0.0, 1.0),
+      real("max_time", Dim::Time, "1s", "... or after this long.", 1e-9, 1e6),
+      config::key("sleeve_material", Type::String, Dim::None, "vessel",
+                  "Material of the sleeve and the floor that hold the core."),
+      config::key("bit_material", Type::String, Dim::None, "bit", "Material of the bit."),
+  };
+}
+
+namespace {
+
+// The loaded core's extent over its bonded grains: lowest point, highest point, largest radius.
+struct Extent {
+  double bottom = std::numeric_limits<double>::infinity();
+  double top = -std::numeric_limits<double>::infinity();
+  double radius = 0.0;
+};
+
+Extent core_extent(const dem::Solver& solver, const dem::BondSet& bonds, const Vec3& axis_point) {
+  const std::unordered_set<std::int64_t> bonded = bonds.bonded_grains();
+  Extent e;
+  double v[3] = {e.bottom, -e.top, 0.0};
+  for (const std::int32_t i : solver.owned_indices()) {
+    if (!bonded.count(solver.particles.gid[i])) continue;
+    const Vec3& x = solver.particles.x[i];
+    const double r = solver.particles.radius[i];
+    v[0] = std::min(v[0], x.z - r);
+    v[1] = std::min(v[1], -(x.z + r));
+    v[2] = std::max(v[2], std::hypot(x.x - axis_point.x, x.y - axis_point.y) + r);
+  }
+  double lo[2] = {v[0], v[1]};
+  MPI_Allreduce(MPI_IN_PLACE, lo, 2, MPI_DOUBLE, MPI_MIN, solver.comm());
+  MPI_Allreduce(MPI_IN_PLACE, &v[2], 1, MPI_DOUBLE, MPI_MAX, solver.comm());
+  return {lo[0], -lo[1], v[2]};
+}
+
+long loose_grains(const dem::Solver& solver, const dem::BondSet& bonds) {
+  const std::unordered_set<std::int64_t> bonded = bonds.bonded_grains();
+  long n = 0;
+  for (const std::int32_t i : solver.owned_indices()) n += !bonded.count(solver.particles.gid[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_LONG, MPI_SUM, solver.comm());
+  return n;
+}
+
+mesh::MeshBody* add_fixed(dem::Solver& solver, const std::string& name, mesh::TriMesh m,
+                          int material, MPI_Comm comm) {
+  auto body = std::make_unique<mesh::MeshBody>(
+      name, std::move(m), material, std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()),
+      solver.materials(), solver.settings().skin, comm);
+  mesh::MeshBody* raw = body.get();
+  solver.add_contributor(std::move(body));
+  return raw;
+}
+
+void check_inputs(const config::Config& cfg, const DemSetup& dem) {
+  if (cfg.real(kS, "wob") <= 0.0)
+    throw InputError(fmt::format("{}: {:.4g} N does not press the bit onto the rock (a WoB <= 0 "
+                                 "lifts it off): give a load > 0",
+                                 cfg.where(kS, "wob"), cfg.real(kS, "wob")));
+  if (!dem.bonds.set)
+    throw InputError(cfg.where("bonds", "enabled") + ": drilling needs the core's bonds: enable "
+                                                     "[bonds] (the sample brings them)");
+  if (norm(dem.solver->settings().gravity) != 0.0)
+    throw InputError(cfg.where("simulation", "gravity") +
+                     ": drilling runs without gravity (the WoB is the load; the core is held by "
+                     "its sleeve and floor): set gravity = 0, 0, 0");
+  if (cfg.real(kS, "bit_start") < 0.0)
+    throw InputError(fmt::format("{}: {:.4g} mm puts the bit's blades {:.4g} mm inside the rock "
+                                 "(below the core's top face): the bit must start above it",
+                                 cfg.where(kS, "bit_start"), cfg.real(kS, "bit_start") * 1e3,
+                                 -cfg.real(kS, "bit_start") * 1e3));
+  if (dem.solver->inserters().size() != 1)
+    throw InputError(cfg.source_file() + ": drilling takes the one [insert.NAME] fill of the "
+                                         "point_load run that made the sample");
+}
+
+} // namespace
+
+DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
+  DrillingSetup out;
+  out.dem =
+      build_dem(cfg, comm, {cfg.string(kS, "sleeve_material"), cfg.string(kS, "bit_material")});
+  io::agree_on_input(comm, [&] { check_inputs(cfg, out.dem); });
+  dem::Solver& solver = *out.dem.solver;
+  out.dem.bonds.pending = false; // the sample brings its bonds
+  io::SampleGeometry core;
+  try {
+    core = io::read_sample(solver, cfg.string(kS, "sample"));
+  } catch (const CollectiveInputError& e) {
+    throw CollectiveInputError(cfg.where(kS, "sample") + ": " + e.what());
+  }
+  dem::Inserter& fill = solver.inserters().front();
+  dem::Inserter::State st = fill.state();
+  st.done = true;
+  fill.set_state(st);
+  const double d = fill.spec().sizes.max_diameter();
+  const Extent e = core_extent(solver, *out.dem.bonds.set, core.base);
+  out.loose_at_start = loose_grains(solver, *out.dem.bonds.set);
+  out.rock_top = e.top;
+
+  std::string error;
+  try {
+    const auto& mats = solver.materials();
+    const int sleeve_mat =
+        mats.index(cfg.string(kS, "sleeve_material"), cfg.where(kS, "sleeve_material"));
+    const int bit_mat = mats.index(cfg.string(kS, "bit_material"), cfg.where(kS, "bit_material"));
+    // The sleeve hugs the core's widest grain and rises above its top; the floor carries it.
+    mesh::CylinderSpec sleeve;
+    sleeve.base = {core.base.x, core.base.y, e.bottom - d};
+    sleeve.radius = e.radius;
+    sleeve.height = e.top - e.bottom + 2 * d;
+    sleeve.n_theta = std::max(48, static_cast<int>(std::ceil(4.0 * M_PI * e.radius / d)));
+    mesh::PlateSpec floor;
+    floor.origin = {core.base.x - e.radius - d, core.base.y - e.radius - d, e.bottom};
+    floor.u = {2 * (e.radius + d), 0.0, 0.0};
+    floor.v = {0.0, 2 * (e.radius + d), 0.0};
+    add_fixed(solver, "sleeve", mesh::make_cylinder_inside(sleeve), sleeve_mat, comm);
+    add_fixed(solver, "floor", mesh::make_plate(floor), sleeve_mat, comm);
+
+    mesh::DragBitSpec bit;
+    bit.diameter =
+        cfg.real(kS, "bit_diameter") > 0.0 ? cfg.real(kS, "bit_diameter") : 0.8 * core.radius;
+    bit.blades = static_cast<int>(cfg.integer(kS, "blades"));
+    bit.blade_width = cfg.real(kS, "blade_width") > 0.0 ? cfg.real(kS, "blade_width") : d / 3.0;
+    bit.blade_height = cfg.real(kS, "blade_height") > 0.0 ? cfg.real(kS, "blade_height") : d;
+    bit.length = cfg.real(kS, "bit_length");
+    const double start = cfg.user_set(kS, "bit_start") ? cfg.real(kS, "bit_start") : 0.1 * d;
+    bit.face_center = {core.base.x, core.base.y, e.top + start + bit.blade_height};
+    mesh::TriMesh bit_mesh;
+    try {
+      bit_mesh = mesh::make_drag_bit(bit);
+    } catch (const InputError& err) {
+      throw InputError(cfg.where(kS, "blades") + ": " + err.what());
+    }
+    out.bit_radius = 0.5 * bit.diameter;
+    out.wob = cfg.real(kS, "wob");
+    out.omega = cfg.real(kS, "rpm");
+    mesh::ForceMotionSpec f;
+    f.axis = {0.0, 0.0, 1.0};
+    f.origin = bit.face_center;
+    f.applied_force = -out.wob;
+    f.mass = cfg.real(kS, "bit_mass");
+    f.omega = -out.omega; // clockwise seen from above, as a drill turns
+    auto motion = std::make_unique<mesh::ForceMotion>(f);
+    out.bit_motion = motion.get();
+    auto body = std::make_unique<mesh::MeshBody>(
+        "bit", std::move(bit_mesh), bit_mat, std::move(motion), mats, solver.settings().skin, comm);
+    body->set_torque_point(bit.face_center);
+    out.bit = body.get();
+    solver.add_contributor(std::move(body));
+    out.target_depth = cfg.real(kS, "target_depth") > 0.0 ? cfg.real(kS, "target_depth")
+                                                          : 0.25 * (e.top - e.bottom);
+    const double given = cfg.real("simulation", "duration");
+    out.dem.duration =
+        given > 0.0 ? std::min(given, cfg.real(kS, "max_time")) : cfg.real(kS, "max_time");
+  } catch (const InputError& err) { // the same on every rank: the extent is a reduction
+    error = err.what();
+  }
+  io::throw_input_if_any_failed(error, comm);
+  return out;
+}
+
+} // namespace pstac::scenarios

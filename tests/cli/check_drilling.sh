@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# scenario = drilling end to end: config/point-load-castlegate.ini makes a core, config/drilling.ini
+# drills it at 60 N on 2 ranks: the bit reaches the target depth, drilling.csv and summary.json
+# hold depth, RoP, torque, MSE (Teale's formula from the run's own WoB, torque and RoP) and
+# cuttings; the plot script draws it. About 40 s.
+# Usage: check_drilling.sh PSTAC_EXE SOURCE_DIR WORK_DIR
+set -uo pipefail
+exe=$1 src=$2 work=$3
+mpiexec=${PSTAC_MPIEXEC:-mpirun}
+py=${PSTAC_PYTHON:-/usr/bin/python3}
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+fail=0
+"$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/point-load-castlegate.ini" \
+  --set output.dir=core --set output.snapshot_interval=0 >core.log 2>&1 ||
+  { echo "FAIL  making the core: $(tail -3 core.log)"; fail=1; }
+"$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/drilling.ini" --set drilling.sample=core/sample.h5 \
+  --set drilling.wob=60N --set drilling.max_time=0.1s --set output.dir=drill \
+  --set output.snapshot_interval=0 >drill.log 2>&1 || { echo "FAIL  drilling: $(tail -3 drill.log)"; fail=1; }
+"$py" - <<'PY' || fail=1
+import csv, json, math
+ok = True
+def check(cond, text):
+    global ok
+    ok &= bool(cond)
+    print(("PASS" if cond else "FAIL") + "  " + text)
+s = json.load(open("drill/summary.json"))
+d = {k[len("drilling."):]: v for k, v in s.items() if k.startswith("drilling.")} or s["drilling"]
+rows = list(csv.DictReader(l for l in open("drill/drilling.csv") if not l.startswith("#")))
+depth = [float(r["depth"]) for r in rows]
+check(d["reached"] and depth[-1] >= d["target_depth_m"] and len(rows) > 10,
+      f"the bit reached {d['target_depth_m'] * 1e3:.3g} mm at t = {d['time_to_depth_s'] * 1e3:.3g} ms ({len(rows)} rows)")
+check(d["rate_of_penetration_m_per_s"] > 0 and d["torque_N_m"] > 0 and d["cuttings"] > 0,
+      f"RoP {d['rate_of_penetration_m_per_s'] * 1e3:.3g} mm/s, torque {d['torque_N_m'] * 1e3:.3g} N mm, {d['cuttings']} cuttings")
+area = math.pi * (d["bit_diameter_m"] / 2) ** 2
+mse = d["wob_N"] / area + (d["rpm"] * 2 * math.pi / 60) * d["torque_N_m"] / (area * d["rate_of_penetration_m_per_s"])
+check(abs(mse - d["mse_Pa"]) <= 1e-9 * mse, f"MSE = WoB/A + omega T/(A RoP) = {mse * 1e-3:.4g} kPa")
+raise SystemExit(0 if ok else 1)
+PY
+"$py" "$src/scripts/plot_drilling.py" drill >plot.log 2>&1 && [[ -s drill/drilling.png ]] &&
+  echo "PASS  scripts/plot_drilling.py drew drill/drilling.png" || { echo "FAIL  plot: $(tail -3 plot.log)"; fail=1; }
+exit $fail
