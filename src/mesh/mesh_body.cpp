@@ -114,9 +114,22 @@ void MeshBody::add_forces(dem::ParticleStore& P, const std::vector<std::int32_t>
       local_force_ -= out.force;
       local_torque_ += cross(at - q, -out.force) - out.torque_r;
       ++contacts_;
+      if (wear_params_.coefficient > 0.0) {
+        const Vec3 vt = in.v_rel - in.n * dot(in.v_rel, in.n); // sliding over the surface
+        if (wear_.empty()) wear_.assign(current_.num_triangles(), 0.0);
+        wear_[mc.triangle] += archard_volume(wear_params_, out.normal_force, norm(vt) * dt);
+      }
     }
   }
   if (need_history_) history_.end_step();
+}
+
+std::vector<double> MeshBody::wear_volume(MPI_Comm comm) const {
+  std::vector<double> total(current_.num_triangles(), 0.0);
+  if (!wear_.empty()) total = wear_;
+  MPI_Allreduce(MPI_IN_PLACE, total.data(), static_cast<int>(total.size()), MPI_DOUBLE, MPI_SUM,
+                comm);
+  return total;
 }
 
 void MeshBody::reduce(MPI_Comm comm) {

@@ -3,6 +3,7 @@
 
 #include "dem/force_contributor.hpp"
 #include "dem/materials.hpp"
+#include "mesh/archard_wear.hpp"
 #include "mesh/mesh_contacts.hpp"
 #include "mesh/mesh_history.hpp"
 #include "mesh/mesh_search.hpp"
@@ -36,6 +37,12 @@ public:
   // where it is in the snapshots. Honoured by the CPU backend.
   void retire_at(double t) { retire_time_ = t; }
   bool retired() const { return retired_; }
+
+  // Archard wear of the body's triangles from now on: each contact adds k F_n |v_t| dt / H to
+  // the triangle that produced it (the surface stays where it is; the wear is recorded).
+  void enable_wear(const ArchardParams& p) { wear_params_ = p; }
+  // Collective: the volume worn off each triangle so far, summed over the ranks (m³).
+  std::vector<double> wear_volume(MPI_Comm comm) const;
 
   std::string name() const override { return name_; }
   void advance(double t, double dt) override;
@@ -96,6 +103,8 @@ private:
   Vec3 local_force_, local_torque_, total_force_, total_torque_;
   std::size_t contacts_ = 0;
   double retire_time_ = std::numeric_limits<double>::infinity();
+  ArchardParams wear_params_;
+  std::vector<double> wear_; // this rank's worn volume per triangle (empty until worn)
   bool retired_ = false;
 };
 

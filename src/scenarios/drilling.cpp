@@ -5,10 +5,12 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/vtk_surface.hpp"
 #include "scenarios/dem_run.hpp"
 #include "scenarios/dem_run_record.hpp"
 #include "scenarios/drilling_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -78,6 +80,49 @@ std::string rows_csv(const Result& r) {
   return o.str();
 }
 
+// The bit's Archard wear per triangle (volume, and depth = volume / area), over the ranks.
+struct Wear {
+  std::vector<double> volume, depth, area;
+  double total = 0.0, deepest = 0.0;
+};
+
+Wear bit_wear(const mesh::MeshBody& bit, MPI_Comm comm) {
+  Wear w;
+  w.volume = bit.wear_volume(comm);
+  const mesh::TriMesh& m = bit.reference();
+  for (int t = 0; t < m.num_triangles(); ++t) {
+    const mesh::Tri& c = m.triangle(t);
+    const double area =
+        0.5 * norm(cross(m.vertex(c[1]) - m.vertex(c[0]), m.vertex(c[2]) - m.vertex(c[0])));
+    w.area.push_back(area);
+    w.depth.push_back(area > 0.0 ? w.volume[t] / area : 0.0);
+    w.total += w.volume[t];
+    w.deepest = std::max(w.deepest, w.depth.back());
+  }
+  return w;
+}
+
+// bit_wear.vtk (the bit at its start with the worn volume and depth per triangle, for
+// ParaView) and bit_wear.csv (per triangle: centroid, area, volume, depth).
+void write_wear(const io::RunDirectory& dir, const mesh::MeshBody& bit, const Wear& w) {
+  const mesh::TriMesh& m = bit.reference();
+  io::write_vtk_surface(dir.root() / "bit_wear.vtk", "pstac drilling: Archard wear of the bit",
+                        m.vertices(), m.triangles(),
+                        {{"wear_volume", w.volume}, {"wear_depth", w.depth}});
+  std::ostringstream o;
+  o.precision(9);
+  o << "# pstac drilling: Archard wear of each of the bit's triangles (at the bit's start)\n"
+       "# centroid [m], area [m2], volume [m3], depth = volume / area [m]\n"
+       "triangle,x,y,z,area,volume,depth\n";
+  for (int t = 0; t < m.num_triangles(); ++t) {
+    const mesh::Tri& c = m.triangle(t);
+    const Vec3 g = (m.vertex(c[0]) + m.vertex(c[1]) + m.vertex(c[2])) * (1.0 / 3.0);
+    o << t << ',' << g.x << ',' << g.y << ',' << g.z << ',' << w.area[t] << ',' << w.volume[t]
+      << ',' << w.depth[t] << '\n';
+  }
+  io::write_text_atomic(dir.root() / "bit_wear.csv", o.str());
+}
+
 Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
   DrillingSetup s = build_drilling(cfg, ctx.comm);
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
@@ -122,15 +167,19 @@ Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
   summary.set("drilling.torque_N_m", r.torque);
   summary.set("drilling.mse_Pa", r.mse);
   summary.set("drilling.cuttings", r.cuttings);
+  const Wear wear = bit_wear(*s.bit, ctx.comm);
+  summary.set("drilling.wear_volume_m3", wear.total);
+  summary.set("drilling.wear_depth_max_m", wear.deepest);
   if (root) {
     io::write_text_atomic(dir.root() / "drilling.csv", rows_csv(r));
+    write_wear(dir, *s.bit, wear);
     summary.write(dir.summary_json());
     if (chatty) {
       if (r.reached)
         std::printf("pstac: drilling: %.4g mm deep at t = %.4g s; RoP %.4g mm/s, torque %.4g N "
-                    "m, MSE %.4g kPa, %ld cuttings\n",
+                    "m, MSE %.4g kPa, %ld cuttings; bit wear %.4g mm3 (deepest %.4g um)\n",
                     s.target_depth * 1e3, r.time_to_depth, r.rop * 1e3, r.torque, r.mse * 1e-3,
-                    r.cuttings);
+                    r.cuttings, wear.total * 1e9, wear.deepest * 1e6);
       else
         std::printf("pstac: drilling: the bit did not reach %.4g mm (%.4g mm at t = %.4g s); "
                     "RoP %.4g mm/s\n",

@@ -69,6 +69,9 @@ void add_drilling_schema(config::Schema& schema) {
            "core's height).",
            0.0, 1.0),
       real("max_time", Dim::Time, "1s", "... or after this long.", 1e-9, 1e6),
+      real("wear_coefficient", Dim::None, "1e-3",
+           "Archard's k for the bit's wear (0: none): volume k F_n s / H per contact.", 0.0, 1.0),
+      real("bit_hardness", Dim::Pressure, "10GPa", "H of the bit's surface (Archard).", 1e3, 1e13),
       config::key("sleeve_material", Type::String, Dim::None, "vessel",
                   "Material of the sleeve and the floor that hold the core."),
       config::key("bit_material", Type::String, Dim::None, "bit", "Material of the bit."),
@@ -214,6 +217,7 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     auto body = std::make_unique<mesh::MeshBody>(
         "bit", std::move(bit_mesh), bit_mat, std::move(motion), mats, solver.settings().skin, comm);
     body->set_torque_point(bit.face_center);
+    body->enable_wear({cfg.real(kS, "wear_coefficient"), cfg.real(kS, "bit_hardness")});
     out.bit = body.get();
     solver.add_contributor(std::move(body));
     out.target_depth = cfg.real(kS, "target_depth") > 0.0 ? cfg.real(kS, "target_depth")

@@ -2,7 +2,8 @@
 # scenario = drilling end to end: config/point-load-castlegate.ini makes a core, config/drilling.ini
 # drills it at 60 N on 2 ranks: the bit reaches the target depth, drilling.csv and summary.json
 # hold depth, RoP, torque, MSE (Teale's formula from the run's own WoB, torque and RoP) and
-# cuttings; the plot script draws it. About 40 s.
+# cuttings, the bit's Archard wear per triangle (bit_wear.csv, bit_wear.vtk), worst on a blade;
+# the plot script draws it. About 40 s.
 # Usage: check_drilling.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -36,6 +37,16 @@ check(d["rate_of_penetration_m_per_s"] > 0 and d["torque_N_m"] > 0 and d["cuttin
 area = math.pi * (d["bit_diameter_m"] / 2) ** 2
 mse = d["wob_N"] / area + (d["rpm"] * 2 * math.pi / 60) * d["torque_N_m"] / (area * d["rate_of_penetration_m_per_s"])
 check(abs(mse - d["mse_Pa"]) <= 1e-9 * mse, f"MSE = WoB/A + omega T/(A RoP) = {mse * 1e-3:.4g} kPa")
+wear = list(csv.DictReader(l for l in open("drill/bit_wear.csv") if not l.startswith("#")))
+vol = sum(float(w["volume"]) for w in wear)
+vtk = open("drill/bit_wear.vtk").read()
+# The blades do the cutting: the most worn triangle lies on one (below the face, which is the
+# top of the blades' height above the bit's lowest point).
+z = [float(w["z"]) for w in wear]
+most = max(wear, key=lambda w: float(w["volume"]))
+check(vol > 0 and abs(vol - d["wear_volume_m3"]) <= 1e-9 * vol and "CELL_DATA" in vtk and "wear_depth" in vtk
+      and float(most["z"]) < min(z) + 1.5e-3,
+      f"Archard wear of the bit: {vol * 1e9:.4g} mm3 over {sum(float(w['volume']) > 0 for w in wear)} triangles, most on a blade (z {float(most['z']) * 1e3:.3g} mm, lowest {min(z) * 1e3:.3g} mm); bit_wear.vtk holds it per triangle")
 raise SystemExit(0 if ok else 1)
 PY
 "$py" "$src/scripts/plot_drilling.py" drill >plot.log 2>&1 && [[ -s drill/drilling.png ]] &&
