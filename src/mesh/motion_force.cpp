@@ -29,7 +29,8 @@ void ForceMotion::update_pose(double t) {
 void ForceMotion::advance(double t, double dt, const Vec3& load) {
   const Vec3& a = spec_.axis;
   const double acc = (spec_.applied_force + dot(load, a)) / spec_.mass + dot(spec_.gravity, a);
-  const double v_new = v_ + acc * dt;
+  // The dashpot -c v taken at the new speed (implicit): stable for any c dt / M.
+  const double v_new = (v_ + acc * dt) / (1.0 + spec_.damping * dt / spec_.mass);
   s_ += 0.5 * (v_ + v_new) * dt;
   v_ = v_new;
   update_pose(t);

@@ -8,6 +8,7 @@ namespace pstac::mesh {
 // The body is guided along the unit `axis` (through `origin`) and spins at a constant `omega`
 // about it; only the axial speed v is free. Each step
 //   a = (F_app + F_contact·axis) / M + g·axis,   v += a dt,   s += (v_old + v_new)/2 dt,
+// (with a dashpot c: v_new = (v + a dt) / (1 + c dt / M), the film force -c v_new implicit),
 // with F_contact the particles' force on the body during the previous step (the new one is
 // not known before the body has moved: an explicit one-step lag, fine at DEM time steps) and
 // F_app the applied load along the axis (negative pushes against it). With no contacts the
@@ -20,6 +21,7 @@ struct ForceMotionSpec {
   Vec3 gravity;               // m/s², only its axial part acts
   double initial_speed = 0.0; // m/s along axis
   double omega = 0.0;         // rad/s about axis
+  double damping = 0.0;       // N s/m: a dashpot -damping v on the axial speed (a fluid film)
 };
 
 class ForceMotion : public Motion {

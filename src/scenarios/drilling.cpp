@@ -167,6 +167,9 @@ Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
   summary.set("drilling.torque_N_m", r.torque);
   summary.set("drilling.mse_Pa", r.mse);
   summary.set("drilling.cuttings", r.cuttings);
+  summary.set("drilling.fluid", cfg.string("drilling", "fluid"));
+  summary.set("drilling.film_damping_N_s_per_m", s.film_damping);
+  summary.set("drilling.film_force_N", s.film_damping * r.rop); // at the steady RoP
   const Wear wear = bit_wear(*s.bit, ctx.comm);
   summary.set("drilling.wear_volume_m3", wear.total);
   summary.set("drilling.wear_depth_max_m", wear.deepest);

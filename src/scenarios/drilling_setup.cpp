@@ -69,6 +69,18 @@ void add_drilling_schema(config::Schema& schema) {
            "core's height).",
            0.0, 1.0),
       real("max_time", Dim::Time, "1s", "... or after this long.", 1e-9, 1e6),
+      config::choice("fluid", {"dry", "film"}, "dry",
+                     "dry; film: the thesis' wet case without the fluid solver (ch. 11.3): a "
+                     "lubricating film of film_thickness between the bit's face and the rock "
+                     "resists the bit's advance by the Reynolds squeeze-film force of a disc, "
+                     "3 pi mu R^4 v / (2 h^3), subtracted from the WoB."),
+      real("fluid_viscosity", Dim::None, "1e-3",
+           "film: the fluid's viscosity mu in Pa s (water: "
+           "1e-3).",
+           0.0, 1e6),
+      real("film_thickness", Dim::Length, "0",
+           "film: h, the film between face and rock (0: one grain diameter, the thesis' choice).",
+           0.0, 1.0),
       real("wear_coefficient", Dim::None, "1e-3",
            "Archard's k for the bit's wear (0: none): volume k F_n s / H per contact.", 0.0, 1.0),
       real("bit_hardness", Dim::Pressure, "10GPa", "H of the bit's surface (Archard).", 1e3, 1e13),
@@ -212,6 +224,14 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     f.applied_force = -out.wob;
     f.mass = cfg.real(kS, "bit_mass");
     f.omega = -out.omega; // clockwise seen from above, as a drill turns
+    if (cfg.string(kS, "fluid") == "film") {
+      // Reynolds' squeeze film of a disc of radius R at gap h: F = 3 pi mu R^4 v / (2 h^3).
+      const double h = cfg.real(kS, "film_thickness") > 0.0 ? cfg.real(kS, "film_thickness") : d;
+      const double R = 0.5 * bit.diameter;
+      out.film_damping =
+          3.0 * M_PI * cfg.real(kS, "fluid_viscosity") * std::pow(R, 4) / (2.0 * h * h * h);
+      f.damping = out.film_damping;
+    }
     auto motion = std::make_unique<mesh::ForceMotion>(f);
     out.bit_motion = motion.get();
     auto body = std::make_unique<mesh::MeshBody>(

@@ -26,6 +26,7 @@ struct DrillingSetup {
   double rock_top = 0.0;     // the core's top face at the start (bonded grains), z
   double target_depth = 0.0; // the run ends when the bit has drilled this deep
   long loose_at_start = 0;   // grains without a bond when drilling starts
+  double film_damping = 0.0; // N s/m of the lubricating film (fluid = film), else 0
 };
 
 // Builds the solver, loads [drilling] sample (a point_load sample.h5 of the same fill), and

@@ -42,7 +42,7 @@ if(TARGET pstac)
   pstac_script_test("long/point_load_rate" check_point_load_rate.sh point_load_rate long 1200)
   # scenario = drilling: a Castlegate-strength core drilled at 60 N (about 40 s).
   pstac_script_test("cli/drilling" check_drilling.sh drilling mpi 400)
-  # The thesis' WoB trend: three cores at 60 and 30 N (long, about 5 minutes).
+  # The thesis' trends: three cores at 60 and 30 N, and wet at 60 N (long, about 10 minutes).
   pstac_script_test("long/drilling_wob" check_drilling_wob.sh drilling_wob long 1800)
   # The small spreading design, one command to map PNGs with an active-learning round (long).
   pstac_script_test("long/spreading_map" check_spreading_map.sh spreading_map long 1800)

@@ -196,3 +196,23 @@ TEST_CASE("force-controlled motion: a load equal to the applied force holds it s
   CHECK(std::abs(m.axial_speed()) < 1e-12);
   CHECK(std::abs(m.axial_travel()) < 1e-15);
 }
+
+TEST_CASE("a force-controlled body in a film reaches the terminal speed F / c",
+          "[mesh][motion][force]") {
+  // With a dashpot c (the drill's lubricating film) and no contacts, M dv/dt = F - c v: the
+  // speed approaches F / c as 1 - exp(-c t / M); the implicit step is stable at any c dt / M.
+  for (const double c_dt_over_m : {1e-3, 10.0}) {
+    ForceMotionSpec spec;
+    spec.axis = {0, 0, 1};
+    spec.applied_force = -2.0;
+    spec.mass = 0.1;
+    const double dt = 1e-4;
+    spec.damping = c_dt_over_m * spec.mass / dt;
+    ForceMotion m(spec);
+    const double tau = spec.mass / spec.damping;
+    const int steps = std::max(50, static_cast<int>(std::ceil(40.0 * tau / dt)));
+    for (int k = 1; k <= steps; ++k) m.advance(k * dt, dt, Vec3{});
+    INFO("c dt / M = " << c_dt_over_m);
+    CHECK(m.axial_speed() == Approx(spec.applied_force / spec.damping).epsilon(1e-9));
+  }
+}
