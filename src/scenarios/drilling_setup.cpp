@@ -22,10 +22,7 @@ constexpr const char* kS = "drilling";
 using config::Dim;
 using config::Type;
 
-config::KeySpec real(std::string name, Dim dim, std::string def, std::string help,
-                     double lo = -1e300, double hi = 1e300) {
-  return config::key(std::move(name), Type::Real, dim, std::move(def), std::move(help), lo, hi);
-}
+using config::real_key;
 
 } // namespace
 
@@ -42,48 +39,51 @@ void add_drilling_schema(config::Schema& schema) {
       config::required(config::key("sample", Type::String, Dim::None, "",
                                    "The core: a sample.h5 written by a point_load run of the "
                                    "same fill (relative to the working directory).")),
-      config::required(real("wob", Dim::Force, "",
-                            "Weight on bit: the constant load pressing the bit down (> 0).")),
-      real("rpm", Dim::AngularVelocity, "300rpm", "Bit speed (thesis: 300 rpm).", 0.0, 1e5),
-      real("bit_diameter", Dim::Length, "0", "Diameter of the bit's face (0: 40 % of the core's).",
-           0.0, 1.0),
+      config::required(real_key("wob", Dim::Force, "",
+                                "Weight on bit: the constant load pressing the bit down (> 0).")),
+      real_key("rpm", Dim::AngularVelocity, "300rpm", "Bit speed (thesis: 300 rpm).", 0.0, 1e5),
+      real_key("bit_diameter", Dim::Length, "0",
+               "Diameter of the bit's face (0: 40 % of the core's).", 0.0, 1.0),
       config::key("blades", Type::Integer, Dim::None, "3", "Radial blades on the face.", 1, 64),
-      real("blade_width", Dim::Length, "0", "Blade width (0: a third of a grain diameter).", 0.0,
-           1.0),
-      real("blade_height", Dim::Length, "0",
-           "Blade height below the face (0: one grain "
-           "diameter).",
-           0.0, 1.0),
-      real("bit_length", Dim::Length, "10mm", "Length of the bit's body above its face.", 1e-6,
-           1.0),
-      real("bit_mass", Dim::Mass, "0.1kg",
-           "Mass of the moving bit and spindle: with the WoB constant it sets how fast the bit "
-           "follows the rock (it bounces on it at the rock's stiffness).",
-           1e-9, 1e6),
-      real("bit_start", Dim::Length, "0",
-           "Height of the blades' edges above the core's top at the start (0: a tenth of a "
-           "grain diameter); below the top is an error.",
-           -1.0, 1.0),
-      real("target_depth", Dim::Length, "0",
-           "The run ends when the bit has drilled this deep below the top (0: a quarter of the "
-           "core's height).",
-           0.0, 1.0),
-      real("max_time", Dim::Time, "1s", "... or after this long.", 1e-9, 1e6),
+      real_key("blade_width", Dim::Length, "0", "Blade width (0: a third of a grain diameter).",
+               0.0, 1.0),
+      real_key("blade_height", Dim::Length, "0",
+               "Blade height below the face (0: one grain "
+               "diameter).",
+               0.0, 1.0),
+      real_key("bit_length", Dim::Length, "10mm", "Length of the bit's body above its face.", 1e-6,
+               1.0),
+      real_key("bit_mass", Dim::Mass, "0.1kg",
+               "Mass of the moving bit and spindle: with the WoB constant it sets how fast the bit "
+               "follows the rock (it bounces on it at the rock's stiffness).",
+               1e-9, 1e6),
+      real_key("bit_start", Dim::Length, "0",
+               "Height of the blades' edges above the core's top at the start (0: a tenth of a "
+               "grain diameter); below the top is an error.",
+               -1.0, 1.0),
+      real_key("target_depth", Dim::Length, "0",
+               "The run ends when the bit has drilled this deep below the top (0: a quarter of the "
+               "core's height).",
+               0.0, 1.0),
+      real_key("max_time", Dim::Time, "1s", "... or after this long.", 1e-9, 1e6),
       config::choice("fluid", {"dry", "film"}, "dry",
                      "dry; film: the thesis' wet case without the fluid solver (ch. 11.3): a "
                      "lubricating film of film_thickness between the bit's face and the rock "
                      "resists the bit's advance by the Reynolds squeeze-film force of a disc, "
                      "3 pi mu R^4 v / (2 h^3), subtracted from the WoB."),
-      real("fluid_viscosity", Dim::None, "1e-3",
-           "film: the fluid's viscosity mu in Pa s (water: "
-           "1e-3).",
-           0.0, 1e6),
-      real("film_thickness", Dim::Length, "0",
-           "film: h, the film between face and rock (0: one grain diameter, the thesis' choice).",
-           0.0, 1.0),
-      real("wear_coefficient", Dim::None, "1e-3",
-           "Archard's k for the bit's wear (0: none): volume k F_n s / H per contact.", 0.0, 1.0),
-      real("bit_hardness", Dim::Pressure, "10GPa", "H of the bit's surface (Archard).", 1e3, 1e13),
+      real_key("fluid_viscosity", Dim::None, "1e-3",
+               "film: the fluid's viscosity mu in Pa s (water: "
+               "1e-3).",
+               0.0, 1e6),
+      real_key(
+          "film_thickness", Dim::Length, "0",
+          "film: h, the film between face and rock (0: one grain diameter, the thesis' choice).",
+          0.0, 1.0),
+      real_key("wear_coefficient", Dim::None, "1e-3",
+               "Archard's k for the bit's wear (0: none): volume k F_n s / H per contact.", 0.0,
+               1.0),
+      real_key("bit_hardness", Dim::Pressure, "10GPa", "H of the bit's surface (Archard).", 1e3,
+               1e13),
       config::key("sleeve_material", Type::String, Dim::None, "vessel",
                   "Material of the sleeve and the floor that hold the core."),
       config::key("bit_material", Type::String, Dim::None, "bit", "Material of the bit."),

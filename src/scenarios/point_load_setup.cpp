@@ -21,10 +21,7 @@ constexpr const char* kS = "point_load";
 using config::Dim;
 using config::Type;
 
-config::KeySpec real(std::string name, Dim dim, std::string def, std::string help,
-                     double lo = -1e300, double hi = 1e300) {
-  return config::key(std::move(name), Type::Real, dim, std::move(def), std::move(help), lo, hi);
-}
+using config::real_key;
 
 } // namespace
 
@@ -41,8 +38,9 @@ void add_point_load_schema(config::Schema& schema) {
       config::key("sample", Type::String, Dim::None, "",
                   "A sample.h5 written by an earlier point_load run of the same mould and fill "
                   "(relative to the working directory): test it instead of making one."),
-      real("core_height", Dim::Length, "23mm",
-           "Height the piston compacts the fill to (thesis: 23 mm, for a 36 mm core).", 1e-6, 10),
+      real_key("core_height", Dim::Length, "23mm",
+               "Height the piston compacts the fill to (thesis: 23 mm, for a 36 mm core).", 1e-6,
+               10),
       config::choice("loading", {"axial"}, "axial",
                      "axial: platens on the core's flat faces, along its axis. (Diametral "
                      "loading needs the core held: a free core squeezed across its side slips "
@@ -51,53 +49,56 @@ void add_point_load_schema(config::Schema& schema) {
                   "Material of the mould's tube, floor and piston."),
       config::key("platen_material", Type::String, Dim::None, "vessel",
                   "Material of the two platens."),
-      real("compaction_speed", Dim::Velocity, "50mm/s", "Speed of the piston pressing the fill.",
-           1e-9, 1e3),
-      real("hold_time", Dim::Time, "10ms",
-           "Piston held at core_height; at its end the grains are bonded.", 0.0, 1e3),
-      real("release_time", Dim::Time, "10ms",
-           "Then piston and floor back off by release_gap over this time; at its end the mould "
-           "(tube, floor, piston) is retired: it touches nothing.",
-           1e-9, 1e3),
-      real("release_gap", Dim::Length, "0", "How far they back off (0: the largest diameter).", 0.0,
-           1.0),
-      real("prep_damping", Dim::None, "0.7",
-           "Local damping (each force component reduced by this fraction of its size against "
-           "the motion, as PFC's default) until the test begins: the sample comes to rest "
-           "instead of ringing; the test itself is undamped.",
-           0.0, 0.99),
-      real("relax_time", Dim::Time, "10ms", "The free, bonded core settles before the test.", 0.0,
-           1e3),
-      real("tip_radius", Dim::Length, "5mm", "Platen tip radius (ASTM D5731: 5 mm).", 1e-6, 1.0),
-      real("cone_angle", Dim::Angle, "60deg", "Platen cone's included angle (ASTM D5731: 60°).",
-           0.01, 3.1),
-      real("platen_height", Dim::Length, "20mm", "Length of each platen from its tip.", 1e-6, 1),
-      real("clearance", Dim::Length, "0",
-           "Gap between each platen and the sample when the approach ends (0: 5 % of the "
-           "largest diameter).",
-           0.0, 1.0),
-      real("approach_speed", Dim::Velocity, "0.5m/s",
-           "Speed of the platens closing in (they stop clearance short of the sample).", 1e-9, 1e3),
-      real("loading_rate", Dim::Velocity, "0.2mm/s",
-           "Displacement rate of the moving platen (thesis: 0.2 mm/s). Faster loading is "
-           "quasi-static only while the peak load does not depend on it (docs/point_load.md).",
-           1e-12, 1e3),
-      real("max_displacement", Dim::Length, "0",
-           "The test ends without failure after this travel (0: 30 % of the core's "
-           "height).",
-           0.0, 1.0),
-      real("load_drop", Dim::None, "0.5",
-           "Failure: the load falls below (1 - load_drop) times its peak so far (or is still "
-           "below it when the travel ends).",
-           0.01, 0.99),
-      real("confirm_displacement", Dim::Length, "0",
-           "... and stays below it while the platen travels this far (0: a quarter of the "
-           "largest diameter), so that a grain chipped off under a tip is not failure.",
-           0.0, 1.0),
-      real("k_factor", Dim::None, "25",
-           "k of sigma_c = k I_s (eq. 10.9; 17.5-24.5 by size and shape; the thesis takes 25 "
-           "for Castlegate).",
-           0.01, 1e3),
+      real_key("compaction_speed", Dim::Velocity, "50mm/s",
+               "Speed of the piston pressing the fill.", 1e-9, 1e3),
+      real_key("hold_time", Dim::Time, "10ms",
+               "Piston held at core_height; at its end the grains are bonded.", 0.0, 1e3),
+      real_key("release_time", Dim::Time, "10ms",
+               "Then piston and floor back off by release_gap over this time; at its end the mould "
+               "(tube, floor, piston) is retired: it touches nothing.",
+               1e-9, 1e3),
+      real_key("release_gap", Dim::Length, "0", "How far they back off (0: the largest diameter).",
+               0.0, 1.0),
+      real_key("prep_damping", Dim::None, "0.7",
+               "Local damping (each force component reduced by this fraction of its size against "
+               "the motion, as PFC's default) until the test begins: the sample comes to rest "
+               "instead of ringing; the test itself is undamped.",
+               0.0, 0.99),
+      real_key("relax_time", Dim::Time, "10ms", "The free, bonded core settles before the test.",
+               0.0, 1e3),
+      real_key("tip_radius", Dim::Length, "5mm", "Platen tip radius (ASTM D5731: 5 mm).", 1e-6,
+               1.0),
+      real_key("cone_angle", Dim::Angle, "60deg", "Platen cone's included angle (ASTM D5731: 60°).",
+               0.01, 3.1),
+      real_key("platen_height", Dim::Length, "20mm", "Length of each platen from its tip.", 1e-6,
+               1),
+      real_key("clearance", Dim::Length, "0",
+               "Gap between each platen and the sample when the approach ends (0: 5 % of the "
+               "largest diameter).",
+               0.0, 1.0),
+      real_key("approach_speed", Dim::Velocity, "0.5m/s",
+               "Speed of the platens closing in (they stop clearance short of the sample).", 1e-9,
+               1e3),
+      real_key("loading_rate", Dim::Velocity, "0.2mm/s",
+               "Displacement rate of the moving platen (thesis: 0.2 mm/s). Faster loading is "
+               "quasi-static only while the peak load does not depend on it (docs/point_load.md).",
+               1e-12, 1e3),
+      real_key("max_displacement", Dim::Length, "0",
+               "The test ends without failure after this travel (0: 30 % of the core's "
+               "height).",
+               0.0, 1.0),
+      real_key("load_drop", Dim::None, "0.5",
+               "Failure: the load falls below (1 - load_drop) times its peak so far (or is still "
+               "below it when the travel ends).",
+               0.01, 0.99),
+      real_key("confirm_displacement", Dim::Length, "0",
+               "... and stays below it while the platen travels this far (0: a quarter of the "
+               "largest diameter), so that a grain chipped off under a tip is not failure.",
+               0.0, 1.0),
+      real_key("k_factor", Dim::None, "25",
+               "k of sigma_c = k I_s (eq. 10.9; 17.5-24.5 by size and shape; the thesis takes 25 "
+               "for Castlegate).",
+               0.01, 1e3),
   };
 }
 

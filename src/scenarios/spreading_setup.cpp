@@ -26,10 +26,7 @@ constexpr const char* kS = "spreading";
 using config::Dim;
 using config::Type;
 
-config::KeySpec real(std::string name, Dim dim, std::string def, std::string help,
-                     double lo = -1e300, double hi = 1e300) {
-  return config::key(std::move(name), Type::Real, dim, std::move(def), std::move(help), lo, hi);
-}
+using config::real_key;
 
 } // namespace
 
@@ -49,57 +46,58 @@ void add_spreading_schema(config::Schema& schema) {
                                    "Material of the spreader.")),
       config::required(config::key("substrate_material", Type::String, Dim::None, "",
                                    "Material of the substrate (the printed layer below).")),
-      real("speed", Dim::Velocity, "100mm/s", "Translation speed U along +x.", 1e-9, 1e3),
-      real("omega", Dim::AngularVelocity, "0",
-           "Roller spin in the thesis' sign: seen from the side with the travel to the right "
-           "and z up, > 0 turns anticlockwise (the roller's underside moves with the travel, "
-           "'counter-rotating'), < 0 clockwise (it rolls like a wheel); the thesis' fig. 7.9 "
-           "roller at -5 rad/s is clockwise.",
-           -1e5, 1e5),
-      real("gap", Dim::Length, "0.5mm",
-           "Clearance between the spreader's lowest point and the substrate's mean height "
-           "(the layer thickness set point).",
-           0.0, 1.0),
-      config::required(real("start_x", Dim::Length, "",
-                            "x of the roller's axis (blade: its mid-thickness) at the start.")),
-      config::required(real("end_x", Dim::Length, "", "... and at the end of the pass.")),
-      real("start_time", Dim::Time, "0.1s",
-           "When the pass starts: the supply is poured and settles before.", 0.0, 1e6),
-      real("settle_after", Dim::Time, "0.05s", "Time after the pass before the layer is measured.",
-           0.0, 1e6),
-      real("roller_diameter", Dim::Length, "10mm", "Roller diameter (thesis: 10 mm).", 1e-6, 10),
-      real("spreader_length", Dim::Length, "0",
-           "Length across y (0: the domain's width plus 4 of the largest diameters each side; "
-           "the thesis' roller is 70 mm).",
-           0.0, 100.0),
-      real("blade_thickness", Dim::Length, "1mm", "Blade thickness along x.", 1e-6, 1.0),
-      real("blade_height", Dim::Length, "10mm", "Blade height.", 1e-6, 1.0),
+      real_key("speed", Dim::Velocity, "100mm/s", "Translation speed U along +x.", 1e-9, 1e3),
+      real_key("omega", Dim::AngularVelocity, "0",
+               "Roller spin in the thesis' sign: seen from the side with the travel to the right "
+               "and z up, > 0 turns anticlockwise (the roller's underside moves with the travel, "
+               "'counter-rotating'), < 0 clockwise (it rolls like a wheel); the thesis' fig. 7.9 "
+               "roller at -5 rad/s is clockwise.",
+               -1e5, 1e5),
+      real_key("gap", Dim::Length, "0.5mm",
+               "Clearance between the spreader's lowest point and the substrate's mean height "
+               "(the layer thickness set point).",
+               0.0, 1.0),
+      config::required(real_key("start_x", Dim::Length, "",
+                                "x of the roller's axis (blade: its mid-thickness) at the start.")),
+      config::required(real_key("end_x", Dim::Length, "", "... and at the end of the pass.")),
+      real_key("start_time", Dim::Time, "0.1s",
+               "When the pass starts: the supply is poured and settles before.", 0.0, 1e6),
+      real_key("settle_after", Dim::Time, "0.05s",
+               "Time after the pass before the layer is measured.", 0.0, 1e6),
+      real_key("roller_diameter", Dim::Length, "10mm", "Roller diameter (thesis: 10 mm).", 1e-6,
+               10),
+      real_key("spreader_length", Dim::Length, "0",
+               "Length across y (0: the domain's width plus 4 of the largest diameters each side; "
+               "the thesis' roller is 70 mm).",
+               0.0, 100.0),
+      real_key("blade_thickness", Dim::Length, "1mm", "Blade thickness along x.", 1e-6, 1.0),
+      real_key("blade_height", Dim::Length, "10mm", "Blade height.", 1e-6, 1.0),
       config::choice("blade_edge", {"flat", "round", "chamfer"}, "flat",
                      "Bottom edge of the blade: flat, round (half cylinder) or chamfer (leading "
                      "face cut back at chamfer_angle)."),
-      real("chamfer_angle", Dim::Angle, "45deg", "blade_edge = chamfer: angle from horizontal.",
-           1e-3, 1.57),
+      real_key("chamfer_angle", Dim::Angle, "45deg", "blade_edge = chamfer: angle from horizontal.",
+               1e-3, 1.57),
       config::choice("substrate", {"flat", "rough", "file", "heightmap"}, "flat",
                      "flat: the plane z = substrate_z; rough: a generated Gaussian surface of "
                      "RMS sq; file: an STL; heightmap: a CSV of x, y, z nodes."),
-      real("substrate_z", Dim::Length, "0", "Mean height of flat and generated substrates."),
-      real("substrate_x0", Dim::Length, "0",
-           "Substrate extent along x (both 0: the domain's); across y it spans the domain.", -1e3,
-           1e3),
-      real("substrate_x1", Dim::Length, "0", "See substrate_x0.", -1e3, 1e3),
-      real("sq", Dim::Length, "0", "rough: RMS roughness Sq (thesis: 0, 46, 99 um).", 0.0, 1.0),
-      real("correlation_length", Dim::Length, "0.5mm", "rough: correlation length of the heights.",
-           1e-9, 1.0),
-      real("striation_wavelength", Dim::Length, "0",
-           "rough: spacing of printed tracks along x (0: none).", 0.0, 1.0),
-      real("striation_fraction", Dim::None, "0",
-           "rough: fraction of the height variance in the tracks.", 0.0, 1.0),
+      real_key("substrate_z", Dim::Length, "0", "Mean height of flat and generated substrates."),
+      real_key("substrate_x0", Dim::Length, "0",
+               "Substrate extent along x (both 0: the domain's); across y it spans the domain.",
+               -1e3, 1e3),
+      real_key("substrate_x1", Dim::Length, "0", "See substrate_x0.", -1e3, 1e3),
+      real_key("sq", Dim::Length, "0", "rough: RMS roughness Sq (thesis: 0, 46, 99 um).", 0.0, 1.0),
+      real_key("correlation_length", Dim::Length, "0.5mm",
+               "rough: correlation length of the heights.", 1e-9, 1.0),
+      real_key("striation_wavelength", Dim::Length, "0",
+               "rough: spacing of printed tracks along x (0: none).", 0.0, 1.0),
+      real_key("striation_fraction", Dim::None, "0",
+               "rough: fraction of the height variance in the tracks.", 0.0, 1.0),
       config::key("substrate_seed", Type::Integer, Dim::None, "1",
                   "rough: seed of the surface's random phases.", 0, 1e18),
-      real("substrate_spacing", Dim::Length, "0",
-           "rough: node spacing of the surface mesh (0: a quarter of correlation_length; each "
-           "triangle is a candidate of the particles above it, so a finer mesh costs time).",
-           0.0, 1.0),
+      real_key("substrate_spacing", Dim::Length, "0",
+               "rough: node spacing of the surface mesh (0: a quarter of correlation_length; each "
+               "triangle is a candidate of the particles above it, so a finer mesh costs time).",
+               0.0, 1.0),
       config::existing_file("substrate_file", "file: the substrate STL, relative to the config."),
       config::existing_file("heightmap_file",
                             "heightmap: CSV rows x, y, z (regular grid, periodic across y)."),
@@ -109,24 +107,26 @@ void add_spreading_schema(config::Schema& schema) {
                      "heap: the [insert.NAME] powder lies on the substrate in front of the "
                      "spreader; piston: it fills a reservoir cut into the substrate between "
                      "piston_x0 and piston_x1, whose floor rises by `dose` before the pass."),
-      real("piston_x0", Dim::Length, "0", "piston: reservoir extent along x, from.", -1e3, 1e3),
-      real("piston_x1", Dim::Length, "0", "piston: ... to (snapped to the substrate's nodes).",
-           -1e3, 1e3),
-      real("piston_depth", Dim::Length, "3mm",
-           "piston: depth of the reservoir's floor below substrate_z at the start.", 1e-6, 1.0),
-      real("dose", Dim::Length, "1mm",
-           "piston: rise of the floor before the pass. The spreader carries what rises above "
-           "its lowest line, dose - gap (the deck around the reservoir is the substrate, the "
-           "gap is measured from it).",
-           0.0, 1.0),
-      real("piston_start", Dim::Time, "0.05s", "piston: when the floor starts to rise.", 0.0, 1e6),
-      real("dose_time", Dim::Time, "20ms", "piston: how long the rise takes.", 1e-9, 1e6),
-      config::required(real("sample_x0", Dim::Length, "", "Sampling region along x: from.")),
-      config::required(real("sample_x1", Dim::Length, "", "... to.")),
-      real("sample_y0", Dim::Length, "0", "Sampling region across y (both 0: the domain's)."),
-      real("sample_y1", Dim::Length, "0", "See sample_y0."),
-      real("profile_spacing", Dim::Length, "0",
-           "Profilometer point spacing (0: a tenth of the smallest particle diameter).", 0.0, 1.0),
+      real_key("piston_x0", Dim::Length, "0", "piston: reservoir extent along x, from.", -1e3, 1e3),
+      real_key("piston_x1", Dim::Length, "0", "piston: ... to (snapped to the substrate's nodes).",
+               -1e3, 1e3),
+      real_key("piston_depth", Dim::Length, "3mm",
+               "piston: depth of the reservoir's floor below substrate_z at the start.", 1e-6, 1.0),
+      real_key("dose", Dim::Length, "1mm",
+               "piston: rise of the floor before the pass. The spreader carries what rises above "
+               "its lowest line, dose - gap (the deck around the reservoir is the substrate, the "
+               "gap is measured from it).",
+               0.0, 1.0),
+      real_key("piston_start", Dim::Time, "0.05s", "piston: when the floor starts to rise.", 0.0,
+               1e6),
+      real_key("dose_time", Dim::Time, "20ms", "piston: how long the rise takes.", 1e-9, 1e6),
+      config::required(real_key("sample_x0", Dim::Length, "", "Sampling region along x: from.")),
+      config::required(real_key("sample_x1", Dim::Length, "", "... to.")),
+      real_key("sample_y0", Dim::Length, "0", "Sampling region across y (both 0: the domain's)."),
+      real_key("sample_y1", Dim::Length, "0", "See sample_y0."),
+      real_key("profile_spacing", Dim::Length, "0",
+               "Profilometer point spacing (0: a tenth of the smallest particle diameter).", 0.0,
+               1.0),
   };
 }
 

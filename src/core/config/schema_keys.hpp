@@ -24,6 +24,13 @@ inline KeySpec key(std::string name, Type type, Dim dim, std::string def, std::s
   return k;
 }
 
+// A real-valued key of dimension `dim` in [lo, hi].
+inline KeySpec real_key(std::string name, Dim dim, std::string def, std::string help,
+                        double lo = -std::numeric_limits<double>::infinity(),
+                        double hi = std::numeric_limits<double>::infinity()) {
+  return key(std::move(name), Type::Real, dim, std::move(def), std::move(help), lo, hi);
+}
+
 // A key the user must give (no default).
 inline KeySpec required(KeySpec k) {
   k.required = true;
