@@ -6,6 +6,7 @@
 #include "io/sample_file.hpp"
 #include "mesh/generators.hpp"
 #include "mesh/generators_bit.hpp"
+#include "scenarios/sample_source.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -166,16 +167,8 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
   io::agree_on_input(comm, [&] { check_inputs(cfg, out.dem); });
   dem::Solver& solver = *out.dem.solver;
   out.dem.bonds.pending = false; // the sample brings its bonds
-  io::SampleGeometry core;
-  try {
-    core = io::read_sample(solver, cfg.string(kS, "sample"));
-  } catch (const CollectiveInputError& e) {
-    throw CollectiveInputError(cfg.where(kS, "sample") + ": " + e.what());
-  }
-  dem::Inserter& fill = solver.inserters().front();
-  dem::Inserter::State st = fill.state();
-  st.done = true;
-  fill.set_state(st);
+  const io::SampleGeometry core = load_sample(cfg, kS, solver);
+  const dem::Inserter& fill = solver.inserters().front();
   const double d = fill.spec().sizes.max_diameter();
   const Extent e = core_extent(solver, *out.dem.bonds.set, core.base);
   out.loose_at_start = loose_grains(solver, *out.dem.bonds.set);

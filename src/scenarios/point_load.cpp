@@ -10,6 +10,7 @@
 #include "scenarios/dem_run.hpp"
 #include "scenarios/dem_run_record.hpp"
 #include "scenarios/point_load_setup.hpp"
+#include "scenarios/sample_source.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -74,14 +75,8 @@ private:
 };
 
 // Loads a sample file into the solver: its mould must be this configuration's.
-void load_sample(const config::Config& cfg, PointLoadSetup& s) {
-  dem::Solver& solver = *s.dem.solver;
-  io::SampleGeometry g;
-  try {
-    g = io::read_sample(solver, s.sample);
-  } catch (const CollectiveInputError& e) { // the same on every rank
-    throw CollectiveInputError(cfg.where("point_load", "sample") + ": " + e.what());
-  }
+void load_checked_sample(const config::Config& cfg, PointLoadSetup& s) {
+  const io::SampleGeometry g = scenarios::load_sample(cfg, "point_load", *s.dem.solver);
   if (norm(g.base - s.core.base) > 1e-9 || std::abs(g.radius - s.core.radius) > 1e-9 ||
       std::abs(g.height - s.core.height) > 1e-9)
     throw CollectiveInputError(
@@ -90,11 +85,6 @@ void load_sample(const config::Config& cfg, PointLoadSetup& s) {
                     "and core_height give {:.4g}, {:.4g}, {:.4g} mm",
                     cfg.where("point_load", "sample"), g.radius * 1e3, g.height * 1e3,
                     g.base.z * 1e3, s.core.radius * 1e3, s.core.height * 1e3, s.core.base.z * 1e3));
-  // The fill is done: the sample is it.
-  dem::Inserter& fill = solver.inserters().front();
-  dem::Inserter::State st = fill.state();
-  st.done = true;
-  fill.set_state(st);
 }
 
 std::string curve_csv(const Result& r) {
@@ -188,7 +178,7 @@ Result run_point_load(const config::Config& cfg, const RunContext& ctx) {
   PointLoadSetup s = build_point_load(cfg, ctx.comm);
   dem::Solver& solver = *s.dem.solver;
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
-  if (!s.sample.empty()) load_sample(cfg, s);
+  if (!s.sample.empty()) load_checked_sample(cfg, s);
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
   const bool root = rank == 0, chatty = root && !ctx.quiet && !ctx.nested;
