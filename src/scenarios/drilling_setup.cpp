@@ -6,10 +6,12 @@
 #include "io/sample_file.hpp"
 #include "mesh/generators.hpp"
 #include "mesh/generators_bit.hpp"
+#include "mesh/stl_io.hpp"
 #include "scenarios/sample_source.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fmt/format.h>
 #include <limits>
 #include <unordered_set>
@@ -43,6 +45,12 @@ void add_drilling_schema(config::Schema& schema) {
       config::required(real_key("wob", Dim::Force, "",
                                 "Weight on bit: the constant load pressing the bit down (> 0).")),
       real_key("rpm", Dim::AngularVelocity, "300rpm", "Bit speed (thesis: 300 rpm).", 0.0, 1e5),
+      config::choice("bit", {"drag", "file"}, "drag",
+                     "drag: the generated drag bit (bit_diameter, blades, ...); file: bit_file, "
+                     "its z axis put on the core's axis and its lowest point bit_start above "
+                     "the core's top."),
+      config::existing_file("bit_file", "bit = file: the bit's STL (relative to the config)."),
+      config::choice("bit_unit", {"m", "mm", "um"}, "m", "bit = file: the STL's length unit."),
       real_key("bit_diameter", Dim::Length, "0",
                "Diameter of the bit's face (0: 40 % of the core's).", 0.0, 1.0),
       config::key("blades", Type::Integer, Dim::None, "3", "Radial blades on the face.", 1, 64),
@@ -136,6 +144,34 @@ mesh::MeshBody* add_fixed(dem::Solver& solver, const std::string& name, mesh::Tr
   return raw;
 }
 
+// bit = file: the STL with its z axis on the core's axis and its lowest point at `lowest`.
+mesh::TriMesh file_bit(const config::Config& cfg, const Vec3& axis_point, double lowest,
+                       MPI_Comm comm) {
+  const std::string& file = cfg.string(kS, "bit_file");
+  if (file.empty()) throw InputError(cfg.where(kS, "bit") + ": bit = file needs bit_file");
+  const std::string& unit = cfg.string(kS, "bit_unit");
+  mesh::StlReadOptions opt;
+  opt.transform.scale = unit == "mm" ? 1e-3 : (unit == "um" ? 1e-6 : 1.0);
+  mesh::StlReadResult r = mesh::read_stl(file, opt);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0)
+    for (const std::string& w : r.warnings) std::fprintf(stderr, "pstac: warning: %s\n", w.c_str());
+  const Vec3 shift{axis_point.x, axis_point.y, lowest - r.mesh.lo().z};
+  std::vector<Vec3> placed;
+  for (const Vec3& v : r.mesh.vertices()) placed.push_back(v + shift);
+  r.mesh.move_rigidly(placed);
+  return std::move(r.mesh);
+}
+
+// The bit's largest distance from the axis: the radius of the hole it cuts (for the MSE).
+double radial_extent(const mesh::TriMesh& m, const Vec3& axis_point) {
+  double r = 0.0;
+  for (const Vec3& v : m.vertices())
+    r = std::max(r, std::hypot(v.x - axis_point.x, v.y - axis_point.y));
+  return r;
+}
+
 void check_inputs(const config::Config& cfg, const DemSetup& dem) {
   if (cfg.real(kS, "wob") <= 0.0)
     throw InputError(fmt::format("{}: {:.4g} N does not press the bit onto the rock (a WoB <= 0 "
@@ -203,12 +239,18 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     const double start = cfg.user_set(kS, "bit_start") ? cfg.real(kS, "bit_start") : 0.1 * d;
     bit.face_center = {core.base.x, core.base.y, e.top + start + bit.blade_height};
     mesh::TriMesh bit_mesh;
-    try {
-      bit_mesh = mesh::make_drag_bit(bit);
-    } catch (const InputError& err) {
-      throw InputError(cfg.where(kS, "blades") + ": " + err.what());
+    if (cfg.string(kS, "bit") == "file") {
+      bit_mesh = file_bit(cfg, core.base, e.top + start, solver.comm());
+      bit.face_center = {core.base.x, core.base.y, e.top + start};
+      out.bit_radius = radial_extent(bit_mesh, core.base);
+    } else {
+      try {
+        bit_mesh = mesh::make_drag_bit(bit);
+      } catch (const InputError& err) {
+        throw InputError(cfg.where(kS, "blades") + ": " + err.what());
+      }
+      out.bit_radius = 0.5 * bit.diameter;
     }
-    out.bit_radius = 0.5 * bit.diameter;
     out.wob = cfg.real(kS, "wob");
     out.omega = cfg.real(kS, "rpm");
     mesh::ForceMotionSpec f;

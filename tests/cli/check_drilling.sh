@@ -3,7 +3,7 @@
 # drills it at 60 N on 2 ranks: the bit reaches the target depth, drilling.csv and summary.json
 # hold depth, RoP, torque, MSE (Teale's formula from the run's own WoB, torque and RoP) and
 # cuttings, the bit's Archard wear per triangle (bit_wear.csv, bit_wear.vtk), worst on a blade;
-# the plot script draws it. About 40 s.
+# a user STL (the D5731 cone) drills too; the plot script draws it. About 50 s.
 # Usage: check_drilling.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -19,6 +19,11 @@ fail=0
 "$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/drilling.ini" --set drilling.sample=core/sample.h5 \
   --set drilling.wob=60N --set drilling.max_time=0.1s --set output.dir=drill \
   --set output.snapshot_interval=0 >drill.log 2>&1 || { echo "FAIL  drilling: $(tail -3 drill.log)"; fail=1; }
+# A user STL as the bit: the D5731 platen cone, point down, from geometry/.
+"$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/drilling.ini" --set drilling.sample=core/sample.h5 \
+  --set drilling.bit=file --set drilling.bit_file="$src/geometry/d5731_platen_cone.stl" \
+  --set drilling.max_time=50ms --set output.dir=stl --set output.snapshot_interval=0 >stl.log 2>&1 ||
+  { echo "FAIL  drilling with an STL bit: $(tail -3 stl.log)"; fail=1; }
 "$py" - <<'PY' || fail=1
 import csv, json, math
 ok = True
@@ -47,6 +52,11 @@ most = max(wear, key=lambda w: float(w["volume"]))
 check(vol > 0 and abs(vol - d["wear_volume_m3"]) <= 1e-9 * vol and "CELL_DATA" in vtk and "wear_depth" in vtk
       and float(most["z"]) < min(z) + 1.5e-3,
       f"Archard wear of the bit: {vol * 1e9:.4g} mm3 over {sum(float(w['volume']) > 0 for w in wear)} triangles, most on a blade (z {float(most['z']) * 1e3:.3g} mm, lowest {min(z) * 1e3:.3g} mm); bit_wear.vtk holds it per triangle")
+t = json.load(open("stl/summary.json"))
+t = {k[len("drilling."):]: v for k, v in t.items() if k.startswith("drilling.")} or t["drilling"]
+rows = list(csv.DictReader(l for l in open("stl/drilling.csv") if not l.startswith("#")))
+check(float(rows[-1]["depth"]) > 0.5e-3 and t["bit_diameter_m"] > 0.02,
+      f"an STL bit (the platen cone, {t['bit_diameter_m'] * 1e3:.3g} mm across its base) drills {float(rows[-1]['depth']) * 1e3:.3g} mm")
 raise SystemExit(0 if ok else 1)
 PY
 "$py" "$src/scripts/plot_drilling.py" drill >plot.log 2>&1 && [[ -s drill/drilling.png ]] &&
