@@ -40,7 +40,7 @@ if(TARGET pstac)
   pstac_script_test("cli/point_load" check_point_load.sh point_load mpi 300)
   # Is the point-load example's rate quasi-static? Eight cores at 2 and 0.5 mm/s (long, ~8 min).
   pstac_script_test("long/point_load_rate" check_point_load_rate.sh point_load_rate long 1200)
-  # scenario = drilling: a Castlegate-strength core drilled at 60 N (about 40 s).
+  # scenario = drilling: a Castlegate-strength core drilled at 60 N, and by an STL bit (~50 s).
   pstac_script_test("cli/drilling" check_drilling.sh drilling mpi 400)
   # The thesis' trends: three cores at 60 and 30 N, and wet at 60 N (long, about 10 minutes).
   pstac_script_test("long/drilling_wob" check_drilling_wob.sh drilling_wob long 1800)
