@@ -2,6 +2,7 @@
 
 #include "dem/particle_record.hpp"
 #include "dem/solver.hpp"
+#include "parallel/gather.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -23,24 +24,10 @@ void pack_record(const ParticleStore& P, std::size_t i, std::vector<double>& sen
 
 // Collects every rank's records on `root` (every rank for root = -1), ordered by gid.
 GatheredParticles gather_records(const std::vector<double>& send, MPI_Comm comm, int root) {
-  int rank = 0, nranks = 1;
+  int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &nranks);
-  const int mine = static_cast<int>(send.size());
-  std::vector<int> counts(nranks), displs(nranks, 0);
-  if (root < 0)
-    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  else
-    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm);
-  std::partial_sum(counts.begin(), counts.end() - 1, displs.begin() + 1);
   const bool receives = root < 0 || rank == root;
-  std::vector<double> all(receives ? displs.back() + counts.back() : 0);
-  if (root < 0)
-    MPI_Allgatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                   MPI_DOUBLE, comm);
-  else
-    MPI_Gatherv(send.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-                root, comm);
+  const std::vector<double> all = parallel::gather_doubles(send, comm, root);
   GatheredParticles g;
   if (!receives) return g;
   const std::size_t n = all.size() / kRecord;

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "dem/particle_record.hpp"
 #include "io/h5_write.hpp"
+#include "parallel/gather.hpp"
 
 #include <fmt/format.h>
 #include <numeric>
@@ -19,9 +20,6 @@ RecordParts all_parts(const dem::Solver& solver) {
 
 std::vector<double> gather_records(dem::Solver& solver, const RecordParts& parts) {
   MPI_Comm comm = solver.comm();
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &nranks);
   const auto& P = solver.particles;
   const std::size_t nw = solver.walls().size(), kept_walls = parts.walls ? nw : 0;
   const auto& contributors = solver.contributors();
@@ -61,14 +59,7 @@ std::vector<double> gather_records(dem::Solver& solver, const RecordParts& parts
     for (auto& [gid, words] : extra_state[c])
       contributors[parts.contributors[c]]->put_particle_state(gid, words);
 
-  const int count = static_cast<int>(mine.size());
-  std::vector<int> counts(nranks), offsets(nranks, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
-  std::vector<double> records(rank == 0 ? offsets.back() + counts.back() : 0);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, records.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, comm);
-  return records;
+  return parallel::gather_doubles(mine, comm, 0);
 }
 
 RecordShare share_records(dem::Solver& solver, const std::vector<double>& records,

@@ -2,6 +2,7 @@
 
 #include "dem/gather.hpp"
 #include "mesh/mesh_setup.hpp"
+#include "parallel/gather.hpp"
 #include "parallel/partition.hpp"
 
 namespace pstac::scenarios {
@@ -110,18 +111,7 @@ void RunRecorder::write_bond_lines(const RunState& state) {
   const dem::Solver& solver = state.solver();
   std::vector<double> mine;
   bonds_->segments(solver.particles, mine);
-  int nranks = 1;
-  MPI_Comm_size(comm_, &nranks);
-  const int count = static_cast<int>(mine.size());
-  std::vector<int> counts(static_cast<std::size_t>(nranks)), offsets(counts.size(), 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-  std::vector<double> all;
-  if (root_) {
-    for (std::size_t r = 1; r < counts.size(); ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-    all.resize(static_cast<std::size_t>(offsets.back() + counts.back()));
-  }
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, comm_);
+  const std::vector<double> all = parallel::gather_doubles(mine, comm_, 0);
   std::vector<Vec3> vertices;
   std::vector<std::array<int, 2>> segments;
   for (std::size_t k = 0; k + 6 <= all.size(); k += 6) {

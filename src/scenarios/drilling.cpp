@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <unordered_set>
 
 namespace pstac::scenarios {
 
@@ -139,12 +138,7 @@ Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
                 start_gap * 1e3);
   Result r;
   const auto stop_when = [&](const RunState&) {
-    const dem::BondSet& bonds = *s.dem.bonds.set;
-    const std::unordered_set<std::int64_t> bonded = bonds.bonded_grains();
-    long loose = 0;
-    for (const std::int32_t i : solver.owned_indices())
-      loose += !bonded.count(solver.particles.gid[i]);
-    MPI_Allreduce(MPI_IN_PLACE, &loose, 1, MPI_LONG, MPI_SUM, ctx.comm);
+    const long loose = loose_grains(solver, *s.dem.bonds.set);
     const double depth = -(s.bit_motion->axial_travel()) - start_gap;
     r.rows.push_back({solver.time, depth, -s.bit_motion->axial_speed(), s.bit->force().z,
                       s.bit->torque().z, loose - s.loose_at_start});

@@ -103,28 +103,26 @@ namespace {
 
 // The loaded core's extent over its bonded grains: lowest point, highest point, largest radius.
 struct Extent {
-  double bottom = std::numeric_limits<double>::infinity();
-  double top = -std::numeric_limits<double>::infinity();
-  double radius = 0.0;
+  double bottom = 0.0, top = 0.0, radius = 0.0;
 };
 
 Extent core_extent(const dem::Solver& solver, const dem::BondSet& bonds, const Vec3& axis_point) {
   const std::unordered_set<std::int64_t> bonded = bonds.bonded_grains();
-  Extent e;
-  double v[3] = {e.bottom, -e.top, 0.0};
+  const double inf = std::numeric_limits<double>::infinity();
+  double v[3] = {-inf, -inf, 0.0}; // -bottom, top, radius: all maxima
   for (const std::int32_t i : solver.owned_indices()) {
     if (!bonded.count(solver.particles.gid[i])) continue;
     const Vec3& x = solver.particles.x[i];
     const double r = solver.particles.radius[i];
-    v[0] = std::min(v[0], x.z - r);
-    v[1] = std::min(v[1], -(x.z + r));
+    v[0] = std::max(v[0], r - x.z);
+    v[1] = std::max(v[1], x.z + r);
     v[2] = std::max(v[2], std::hypot(x.x - axis_point.x, x.y - axis_point.y) + r);
   }
-  double lo[2] = {v[0], v[1]};
-  MPI_Allreduce(MPI_IN_PLACE, lo, 2, MPI_DOUBLE, MPI_MIN, solver.comm());
-  MPI_Allreduce(MPI_IN_PLACE, &v[2], 1, MPI_DOUBLE, MPI_MAX, solver.comm());
-  return {lo[0], -lo[1], v[2]};
+  MPI_Allreduce(MPI_IN_PLACE, v, 3, MPI_DOUBLE, MPI_MAX, solver.comm());
+  return {-v[0], v[1], v[2]};
 }
+
+} // namespace
 
 long loose_grains(const dem::Solver& solver, const dem::BondSet& bonds) {
   const std::unordered_set<std::int64_t> bonded = bonds.bonded_grains();
@@ -133,6 +131,8 @@ long loose_grains(const dem::Solver& solver, const dem::BondSet& bonds) {
   MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_LONG, MPI_SUM, solver.comm());
   return n;
 }
+
+namespace {
 
 mesh::MeshBody* add_fixed(dem::Solver& solver, const std::string& name, mesh::TriMesh m,
                           int material, MPI_Comm comm) {
@@ -230,11 +230,10 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     add_fixed(solver, "floor", mesh::make_plate(floor), sleeve_mat, comm);
 
     mesh::DragBitSpec bit;
-    bit.diameter =
-        cfg.real(kS, "bit_diameter") > 0.0 ? cfg.real(kS, "bit_diameter") : 0.8 * core.radius;
+    bit.diameter = cfg.real_or(kS, "bit_diameter", 0.8 * core.radius);
     bit.blades = static_cast<int>(cfg.integer(kS, "blades"));
-    bit.blade_width = cfg.real(kS, "blade_width") > 0.0 ? cfg.real(kS, "blade_width") : d / 3.0;
-    bit.blade_height = cfg.real(kS, "blade_height") > 0.0 ? cfg.real(kS, "blade_height") : d;
+    bit.blade_width = cfg.real_or(kS, "blade_width", d / 3.0);
+    bit.blade_height = cfg.real_or(kS, "blade_height", d);
     bit.length = cfg.real(kS, "bit_length");
     const double start = cfg.user_set(kS, "bit_start") ? cfg.real(kS, "bit_start") : 0.1 * d;
     bit.face_center = {core.base.x, core.base.y, e.top + start + bit.blade_height};
@@ -261,7 +260,7 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     f.omega = -out.omega; // clockwise seen from above, as a drill turns
     if (cfg.string(kS, "fluid") == "film") {
       // Reynolds' squeeze film of a disc of radius R at gap h: F = 3 pi mu R^4 v / (2 h^3).
-      const double h = cfg.real(kS, "film_thickness") > 0.0 ? cfg.real(kS, "film_thickness") : d;
+      const double h = cfg.real_or(kS, "film_thickness", d);
       const double R = 0.5 * bit.diameter;
       out.film_damping =
           3.0 * M_PI * cfg.real(kS, "fluid_viscosity") * std::pow(R, 4) / (2.0 * h * h * h);
@@ -275,8 +274,7 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     body->enable_wear({cfg.real(kS, "wear_coefficient"), cfg.real(kS, "bit_hardness")});
     out.bit = body.get();
     solver.add_contributor(std::move(body));
-    out.target_depth = cfg.real(kS, "target_depth") > 0.0 ? cfg.real(kS, "target_depth")
-                                                          : 0.25 * (e.top - e.bottom);
+    out.target_depth = cfg.real_or(kS, "target_depth", 0.25 * (e.top - e.bottom));
     const double given = cfg.real("simulation", "duration");
     out.dem.duration =
         given > 0.0 ? std::min(given, cfg.real(kS, "max_time")) : cfg.real(kS, "max_time");

@@ -35,4 +35,7 @@ struct DrillingSetup {
 // inside the rock, a sample of another mould, gravity.
 DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm);
 
+// Collective: the grains (over every rank) that have no intact bond.
+long loose_grains(const dem::Solver& solver, const dem::BondSet& bonds);
+
 } // namespace pstac::scenarios

@@ -120,8 +120,7 @@ ImpactSetup setup_impact(const config::Config& cfg) {
     st.j.mass = 0.0;
     st.j.free = false;
   } else {
-    const double rt =
-        cfg.real("impact", "target_radius") > 0.0 ? cfg.real("impact", "target_radius") : r;
+    const double rt = cfg.real_or("impact", "target_radius", r);
     st.j.radius = rt;
     st.j.mass = dem::sphere_mass(table.materials[b].density, rt);
     st.j.free = target == "sphere_free";

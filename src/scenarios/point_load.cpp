@@ -7,6 +7,7 @@
 #include "dem/gather.hpp"
 #include "io/atomic_file.hpp"
 #include "io/sample_file.hpp"
+#include "parallel/gather.hpp"
 #include "scenarios/dem_run.hpp"
 #include "scenarios/dem_run_record.hpp"
 #include "scenarios/point_load_setup.hpp"
@@ -15,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
-#include <numeric>
 #include <sstream>
 
 namespace pstac::scenarios {
@@ -30,6 +30,11 @@ config::Schema make_schema() {
   add_dem_schema(s);
   add_point_load_schema(s);
   return s;
+}
+
+// Eq. 10.8: I_s = P / D^2 (NaN without a platen distance).
+double strength_index(double P, double D) {
+  return D > 0.0 ? P / (D * D) : std::nan("");
 }
 
 struct LoadRow {
@@ -102,19 +107,11 @@ std::string curve_csv(const Result& r) {
 }
 
 // Every rank's bond breaks, on rank 0, as CSV (the fracture).
-std::string fracture_csv(const dem::BondSet& bonds, MPI_Comm comm, int rank) {
+std::string fracture_csv(const dem::BondSet& bonds, MPI_Comm comm) {
   std::vector<double> mine;
   for (const dem::BondBreak& b : bonds.breaks())
     mine.insert(mine.end(), {b.x.x, b.x.y, b.x.z, b.time, b.tension ? 1.0 : 0.0});
-  int nranks = 1;
-  MPI_Comm_size(comm, &nranks);
-  const int count = static_cast<int>(mine.size());
-  std::vector<int> counts(nranks), offsets(nranks, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
-  std::vector<double> all(rank == 0 ? offsets.back() + counts.back() : 0);
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, comm);
+  const std::vector<double> all = parallel::gather_doubles(mine, comm, 0);
   std::ostringstream o;
   o.precision(9);
   o << "# pstac point_load: where and when each bond broke (m, s), and how\nx,y,z,time,mode\n";
@@ -137,8 +134,7 @@ void write_results(const PointLoadSetup& s, const Result& r, io::Summary& summar
                    const io::RunDirectory& dir, MPI_Comm comm, bool chatty) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const double P = r.peak.load, D = r.peak.distance;
-  const double is = D > 0.0 ? P / (D * D) : 0.0;
+  const double P = r.peak.load, D = r.peak.distance, is = strength_index(P, D);
   summary.set("point_load.loading", s.loading);
   summary.set("point_load.axis", std::vector<double>{s.axis.x, s.axis.y, s.axis.z});
   summary.set("point_load.centre_m", std::vector<double>{s.centre.x, s.centre.y, s.centre.z});
@@ -154,7 +150,7 @@ void write_results(const PointLoadSetup& s, const Result& r, io::Summary& summar
   summary.set("point_load.ucs_Pa", s.k_factor * is);
   summary.set("point_load.bonds_at_loading", r.bonds_at_start);
   summary.set("point_load.bonds_broken_before_loading", r.broken_before);
-  const std::string frac = fracture_csv(*s.dem.bonds.set, comm, rank);
+  const std::string frac = fracture_csv(*s.dem.bonds.set, comm);
   const dem::GatheredParticles G = dem::gather_owned(*s.dem.solver, 0);
   if (rank != 0) return;
   io::write_text_atomic(dir.root() / "load_displacement.csv", curve_csv(r));
@@ -200,11 +196,11 @@ Result run_point_load(const config::Config& cfg, const RunContext& ctx) {
     if (std::isinf(t_load) && solver.time + 0.5 * dt >= s.times.load_start) {
       // The test starts from rest: the release leaves the free core drifting and ringing a
       // little, and with no gravity to seat it a drift would carry it into a platen.
-      for (const std::int32_t i : solver.owned_indices()) solver.particles.v[i] = {};
-      for (const std::int32_t i : solver.owned_indices()) solver.particles.w[i] = {};
+      for (const std::int32_t i : solver.owned_indices())
+        solver.particles.v[i] = solver.particles.w[i] = {};
       if (s.sample.empty()) io::write_sample(solver, dir.root() / "sample.h5", s.core);
-      const dem::BondSet& b = *s.dem.bonds.set;
-      const_cast<dem::BondSet&>(b).reduce(ctx.comm);
+      dem::BondSet& b = *s.dem.bonds.set;
+      b.reduce(ctx.comm);
       r.bonds_at_start = b.counts().intact;
       r.broken_before = b.counts().broken_tension + b.counts().broken_shear;
       t_load = plan_loading(s, solver);
@@ -290,10 +286,9 @@ const std::vector<OutputSpec>& point_load_outputs() {
 
 Outputs point_load_measure(const config::Config& cfg, const RunContext& ctx) {
   const Result r = run_point_load(cfg, ctx);
-  const double P = r.peak.load, D = r.peak.distance;
-  const double is = D > 0.0 ? P / (D * D) : std::nan("");
-  return {{"failure_load", P},
-          {"platen_distance", D},
+  const double is = strength_index(r.peak.load, r.peak.distance);
+  return {{"failure_load", r.peak.load},
+          {"platen_distance", r.peak.distance},
           {"strength_index", is},
           {"ucs", is * cfg.real("point_load", "k_factor")}};
 }

@@ -161,7 +161,7 @@ void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out,
   std::swap(piston.u, piston.v);
 
   const double speed = cfg.real(kS, "compaction_speed");
-  const double gap = cfg.real(kS, "release_gap") > 0.0 ? cfg.real(kS, "release_gap") : d;
+  const double gap = cfg.real_or(kS, "release_gap", d);
   const double t0 = solver.inserters().front().spec().start;
   auto& T = out.times;
   T.compaction_end = t0 + (top - (base.z + H)) / speed;
@@ -196,7 +196,7 @@ void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& ou
   out.axis = {0.0, 0.0, -1.0};
   out.moving_tip = fill.region.base.z + fill.region.height + 1.25 * d - out.centre.z;
   // Below the floor's lowest point after it backs off.
-  const double gap = cfg.real(kS, "release_gap") > 0.0 ? cfg.real(kS, "release_gap") : d;
+  const double gap = cfg.real_or(kS, "release_gap", d);
   out.fixed_tip = 0.5 * out.core.height + gap + d;
   mesh::PlatenConeSpec cone;
   cone.included_angle = cfg.real(kS, "cone_angle");
@@ -220,14 +220,12 @@ void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& ou
   out.fixed_motion = fm_motion.get();
   out.moving = add_body(solver, "platen_moving", std::move(mm), mat, std::move(mm_motion), comm);
   out.fixed = add_body(solver, "platen_fixed", std::move(fm), mat, std::move(fm_motion), comm);
-  out.clearance = cfg.real(kS, "clearance") > 0.0 ? cfg.real(kS, "clearance") : 0.05 * d;
+  out.clearance = cfg.real_or(kS, "clearance", 0.05 * d);
   out.approach_speed = cfg.real(kS, "approach_speed");
   out.loading_rate = cfg.real(kS, "loading_rate");
-  out.max_displacement = cfg.real(kS, "max_displacement") > 0.0 ? cfg.real(kS, "max_displacement")
-                                                                : 0.2 * out.core.height;
+  out.max_displacement = cfg.real_or(kS, "max_displacement", 0.3 * out.core.height);
   out.load_drop = cfg.real(kS, "load_drop");
-  out.confirm_displacement =
-      cfg.real(kS, "confirm_displacement") > 0.0 ? cfg.real(kS, "confirm_displacement") : 0.25 * d;
+  out.confirm_displacement = cfg.real_or(kS, "confirm_displacement", 0.25 * d);
   out.k_factor = cfg.real(kS, "k_factor");
 }
 
@@ -255,7 +253,7 @@ void check_set_up(const config::Config& cfg, const Fill& fill, const PointLoadSe
   const dem::Domain& dom = solver.domain();
   const double R = fill.region.radius;
   const Vec3 b = fill.region.base;
-  const double gap = cfg.real(kS, "release_gap") > 0.0 ? cfg.real(kS, "release_gap") : d;
+  const double gap = cfg.real_or(kS, "release_gap", d);
   const Vec3 need_lo = b - Vec3{R + 2 * d, R + 2 * d, gap + 1.5 * d};
   const Vec3 need_hi = b + Vec3{R + 2 * d, R + 2 * d, fill.region.height + 2.5 * d};
   if (!(dom.inside(need_lo) && dom.inside(need_hi)))

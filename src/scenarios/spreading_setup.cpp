@@ -185,8 +185,7 @@ mesh::TriMesh substrate_mesh(const config::Config& cfg, const Lane& lane, double
     r.x1 = lane.x1;
     r.y0 = lane.y0;
     r.y1 = lane.y1;
-    r.spacing = cfg.real(kS, "substrate_spacing") > 0.0 ? cfg.real(kS, "substrate_spacing")
-                                                        : 0.25 * cfg.real(kS, "correlation_length");
+    r.spacing = cfg.real_or(kS, "substrate_spacing", 0.25 * cfg.real(kS, "correlation_length"));
     r.sq = kind == "rough" ? cfg.real(kS, "sq") : 0.0;
     r.correlation_length = cfg.real(kS, "correlation_length");
     r.striation_wavelength = cfg.real(kS, "striation_wavelength");
@@ -272,8 +271,7 @@ void sampling_region(const config::Config& cfg, const Lane& lane, const mesh::Tr
         "substrate (x {:.4g}..{:.4g} mm, y {:.4g}..{:.4g} mm inside the domain)",
         cfg.where(kS, "sample_x0"), sx0 * 1e3, sx1 * 1e3, sy0 * 1e3, sy1 * 1e3, slo.x * 1e3,
         shi.x * 1e3, std::max(slo.y, lane.y0) * 1e3, std::min(shi.y, lane.y1) * 1e3));
-  const double spacing =
-      cfg.real(kS, "profile_spacing") > 0.0 ? cfg.real(kS, "profile_spacing") : 0.1 * dmin;
+  const double spacing = cfg.real_or(kS, "profile_spacing", 0.1 * dmin);
   const double period = lane.periodic_y ? lane.width : 0.0;
   out.grid = dem::ProfileGrid::covering(sx0, sx1, sy0, sy1, spacing, period);
   out.base = mesh::surface_heights(sub, out.grid);
@@ -300,8 +298,7 @@ Tool spreader_at_start(const config::Config& cfg, const Lane& lane, double margi
     throw InputError(cfg.where(kS, "end_x") + ": the pass runs along +x: end_x must be larger "
                                               "than start_x");
   const double gap = cfg.real(kS, "gap");
-  const double length = cfg.real(kS, "spreader_length") > 0.0 ? cfg.real(kS, "spreader_length")
-                                                              : lane.width + 2 * margin;
+  const double length = cfg.real_or(kS, "spreader_length", lane.width + 2 * margin);
   const double yc = 0.5 * (lane.y0 + lane.y1), bottom = out.surface_z + gap;
   Tool tool;
   tool.bottom = bottom;

@@ -3,7 +3,8 @@
 # 880, parallel bonds):
 # the mould run writes its sample and a load curve; the same test from the sample file on 1 and
 # 2 ranks gives the same curve bit for bit; P, D, I_s and sigma_c agree with eqs. 10.8-10.9;
-# the plot script draws it; a sample from another mould is refused. (The loading rate:
+# the test from it starts with the same bonds; the plot script draws it; a sample from another
+# mould is refused. (The loading rate:
 # long/point_load_rate.)
 # Usage: check_point_load.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
@@ -49,8 +50,11 @@ check(len(frac) == b["broken_tension"] + b["broken_shear"],
       f"fracture.csv lists every broken bond ({len(frac)})")
 c1, c2 = curve("from1"), curve("from2")
 check(len(c1) > 20 and c1 == c2, f"from the sample file: 1 and 2 ranks give the same {len(c1)} rows bit for bit")
-p1 = max(float(r["load"]) for r in c1)
-check(abs(p1 - P) <= 0.1 * P, f"the test from the sample peaks at {p1:.4g} N against the mould run's {P:.4g} N (within 10 %: the same sample, time shifted)")
+# The sample file holds the core as the mould run tested it: the same bonds when loading begins.
+s1 = json.load(open("from1/summary.json"))
+pl1 = {k[len("point_load."):]: v for k, v in s1.items() if k.startswith("point_load.")} or s1["point_load"]
+check(pl1["bonds_at_loading"] == pl["bonds_at_loading"],
+      f"the test from sample.h5 starts with the mould run's {pl['bonds_at_loading']} bonds ({pl1['bonds_at_loading']})")
 raise SystemExit(0 if ok else 1)
 PY
 "$py" "$src/scripts/plot_point_load.py" made >plot.log 2>&1 && [[ -s made/point_load.png ]] &&

@@ -37,6 +37,11 @@ double Config::real(const std::string& section, const std::string& key) const {
   return typed(*this, section, key, {Type::Real, Type::Integer}, "real").real;
 }
 
+double Config::real_or(const std::string& section, const std::string& key, double derived) const {
+  const double v = real(section, key);
+  return v > 0.0 ? v : derived;
+}
+
 long long Config::integer(const std::string& section, const std::string& key) const {
   return typed(*this, section, key, {Type::Integer}, "integer").integer;
 }

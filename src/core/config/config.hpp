@@ -40,6 +40,8 @@ public:
   // Section names are the full dotted name as written: "simulation", "material.glass",
   // "contact.glass.glass". Accessors throw InputError naming the key when it is missing.
   double real(const std::string& section, const std::string& key) const;
+  // For the keys whose 0 means "derive it": the value where it is > 0, else `derived`.
+  double real_or(const std::string& section, const std::string& key, double derived) const;
   long long integer(const std::string& section, const std::string& key) const;
   bool boolean(const std::string& section, const std::string& key) const;
   const std::string& string(const std::string& section, const std::string& key) const;
