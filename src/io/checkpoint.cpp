@@ -51,12 +51,6 @@ dem::Inserter::State inserter_state(const std::vector<double>& w) {
 constexpr const char* kHeader[] = {"time",      "steps", "next_gid",     "lost",
                                    "particles", "walls", "contributors", "inserters"};
 
-// The checksum as two 32-bit halves: attributes are read back as doubles, exact below 2^53.
-void write_checksum(hid_t file, std::uint64_t h) {
-  h5::write_attribute(file, "checksum_hi", static_cast<std::int64_t>(h >> 32));
-  h5::write_attribute(file, "checksum_lo", static_cast<std::int64_t>(h & 0xffffffffULL));
-}
-
 } // namespace
 
 void write_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
@@ -138,13 +132,7 @@ void read_checkpoint(dem::Solver& solver, const std::filesystem::path& path) {
     walls = read_doubles(f.get(), "wall_points", path);
     for (std::size_t k = 0; k < solver.inserters().size(); ++k)
       inserters.push_back(read_doubles(f.get(), "inserter_" + std::to_string(k), path));
-    const std::uint64_t sum =
-        (static_cast<std::uint64_t>(read_attribute(f.get(), "checksum_hi", path)) << 32) |
-        static_cast<std::uint64_t>(read_attribute(f.get(), "checksum_lo", path));
-    if (sum != checkpoint_digest(header, records, walls, inserters))
-      throw InputError(fmt::format("{}: the checksum does not match its contents: the file is "
-                                   "damaged (or was changed after it was written)",
-                                   path.string()));
+    check_checksum(f.get(), checkpoint_digest(header, records, walls, inserters), path, kWhat);
     if (walls.size() != 3 * solver.walls().size())
       throw InputError(fmt::format("{}: {} wall coordinates for {} walls", path.string(),
                                    walls.size(), solver.walls().size()));

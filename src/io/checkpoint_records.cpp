@@ -128,4 +128,20 @@ double read_attribute(hid_t file, const char* name, const std::filesystem::path&
   return v;
 }
 
+void write_checksum(hid_t file, std::uint64_t checksum) {
+  h5::write_attribute(file, "checksum_hi", static_cast<std::int64_t>(checksum >> 32));
+  h5::write_attribute(file, "checksum_lo", static_cast<std::int64_t>(checksum & 0xffffffffULL));
+}
+
+void check_checksum(hid_t file, std::uint64_t expected, const std::filesystem::path& path,
+                    const char* what) {
+  const std::uint64_t stored =
+      (static_cast<std::uint64_t>(read_attribute(file, "checksum_hi", path, what)) << 32) |
+      static_cast<std::uint64_t>(read_attribute(file, "checksum_lo", path, what));
+  if (stored != expected)
+    throw InputError(fmt::format("{}: the checksum does not match its contents: the file is "
+                                 "damaged (or was changed after it was written)",
+                                 path.string()));
+}
+
 } // namespace pstac::io

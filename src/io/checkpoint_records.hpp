@@ -5,6 +5,7 @@
 #include "dem/solver.hpp"
 #include "io/h5_handle.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -43,5 +44,11 @@ std::vector<double> read_doubles(hid_t file, const std::string& name,
                                  const std::filesystem::path& path, const char* what);
 double read_attribute(hid_t file, const char* name, const std::filesystem::path& path,
                       const char* what);
+
+// The file's checksum as two 32-bit halves (attributes are read back as doubles, exact below
+// 2^53); the check throws InputError naming `path` when the stored one is not `expected`.
+void write_checksum(hid_t file, std::uint64_t checksum);
+void check_checksum(hid_t file, std::uint64_t expected, const std::filesystem::path& path,
+                    const char* what);
 
 } // namespace pstac::io

@@ -69,13 +69,7 @@ SampleFile read_file(const std::filesystem::path& path) {
   s.records = read_doubles(f.get(), "records", path, kWhat);
   s.geometry = read_doubles(f.get(), "geometry", path, kWhat);
   s.names = read_doubles(f.get(), "material_names", path, kWhat);
-  const std::uint64_t sum =
-      (static_cast<std::uint64_t>(read_attribute(f.get(), "checksum_hi", path, kWhat)) << 32) |
-      static_cast<std::uint64_t>(read_attribute(f.get(), "checksum_lo", path, kWhat));
-  if (sum != checkpoint_digest(s.head, s.records, s.geometry, {s.names}))
-    throw InputError(fmt::format("{}: the checksum does not match its contents: the file is "
-                                 "damaged (or was changed after it was written)",
-                                 path.string()));
+  check_checksum(f.get(), checkpoint_digest(s.head, s.records, s.geometry, {s.names}), path, kWhat);
   if (s.geometry.size() != 8)
     throw InputError(fmt::format("{}: the sample geometry is cut short", path.string()));
   return s;
@@ -121,9 +115,7 @@ void write_sample(dem::Solver& solver, const std::filesystem::path& path,
                                   names = names_words(solver.materials());
         write_doubles(f.get(), "geometry", geo);
         write_doubles(f.get(), "material_names", names);
-        const std::uint64_t h = checkpoint_digest(head, records, geo, {names});
-        h5::write_attribute(f.get(), "checksum_hi", static_cast<std::int64_t>(h >> 32));
-        h5::write_attribute(f.get(), "checksum_lo", static_cast<std::int64_t>(h & 0xffffffffULL));
+        write_checksum(f.get(), checkpoint_digest(head, records, geo, {names}));
         h5::close_file(f, tmp);
       }
       std::filesystem::rename(tmp, path);

@@ -184,4 +184,13 @@ std::vector<MeshBody*> mesh_bodies(const dem::Solver& solver) {
   return out;
 }
 
+MeshBody* add_mesh_body(dem::Solver& solver, const std::string& name, TriMesh mesh, int material,
+                        std::unique_ptr<Motion> motion) {
+  auto body = std::make_unique<MeshBody>(name, std::move(mesh), material, std::move(motion),
+                                         solver.materials(), solver.settings().skin, solver.comm());
+  MeshBody* raw = body.get();
+  solver.add_contributor(std::move(body));
+  return raw;
+}
+
 } // namespace pstac::mesh

@@ -7,6 +7,8 @@
 #include "dem/solver.hpp"
 #include "mesh/mesh_body.hpp"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace pstac::mesh {
@@ -23,6 +25,11 @@ std::vector<int> mesh_materials(const config::Config& cfg, const dem::MaterialTa
 // Throws InputError naming the section for inconsistent settings. STL warnings (open edges,
 // flipped winding) are printed on rank 0 of the solver's communicator.
 void build_mesh_bodies(const config::Config& cfg, dem::Solver& solver);
+
+// A scenario's own body (a mould, a platen, a bit): built with the solver's materials, skin and
+// communicator and handed to it; returns the body, which the solver owns.
+MeshBody* add_mesh_body(dem::Solver& solver, const std::string& name, TriMesh mesh, int material,
+                        std::unique_ptr<Motion> motion);
 
 // The solver's contributors that are mesh bodies, in the order they were added.
 std::vector<MeshBody*> mesh_bodies(const dem::Solver& solver);

@@ -6,6 +6,7 @@
 #include "io/sample_file.hpp"
 #include "mesh/generators.hpp"
 #include "mesh/generators_bit.hpp"
+#include "mesh/mesh_setup.hpp"
 #include "mesh/stl_io.hpp"
 #include "scenarios/sample_source.hpp"
 
@@ -134,16 +135,6 @@ long loose_grains(const dem::Solver& solver, const dem::BondSet& bonds) {
 
 namespace {
 
-mesh::MeshBody* add_fixed(dem::Solver& solver, const std::string& name, mesh::TriMesh m,
-                          int material, MPI_Comm comm) {
-  auto body = std::make_unique<mesh::MeshBody>(
-      name, std::move(m), material, std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()),
-      solver.materials(), solver.settings().skin, comm);
-  mesh::MeshBody* raw = body.get();
-  solver.add_contributor(std::move(body));
-  return raw;
-}
-
 // bit = file: the STL with its z axis on the core's axis and its lowest point at `lowest`.
 mesh::TriMesh file_bit(const config::Config& cfg, const Vec3& axis_point, double lowest,
                        MPI_Comm comm) {
@@ -226,8 +217,9 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     floor.origin = {core.base.x - e.radius - d, core.base.y - e.radius - d, e.bottom};
     floor.u = {2 * (e.radius + d), 0.0, 0.0};
     floor.v = {0.0, 2 * (e.radius + d), 0.0};
-    add_fixed(solver, "sleeve", mesh::make_cylinder_inside(sleeve), sleeve_mat, comm);
-    add_fixed(solver, "floor", mesh::make_plate(floor), sleeve_mat, comm);
+    auto fixed = [] { return std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()); };
+    mesh::add_mesh_body(solver, "sleeve", mesh::make_cylinder_inside(sleeve), sleeve_mat, fixed());
+    mesh::add_mesh_body(solver, "floor", mesh::make_plate(floor), sleeve_mat, fixed());
 
     mesh::DragBitSpec bit;
     bit.diameter = cfg.real_or(kS, "bit_diameter", 0.8 * core.radius);
@@ -268,12 +260,9 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     }
     auto motion = std::make_unique<mesh::ForceMotion>(f);
     out.bit_motion = motion.get();
-    auto body = std::make_unique<mesh::MeshBody>(
-        "bit", std::move(bit_mesh), bit_mat, std::move(motion), mats, solver.settings().skin, comm);
-    body->set_torque_point(bit.face_center);
-    body->enable_wear({cfg.real(kS, "wear_coefficient"), cfg.real(kS, "bit_hardness")});
-    out.bit = body.get();
-    solver.add_contributor(std::move(body));
+    out.bit = mesh::add_mesh_body(solver, "bit", std::move(bit_mesh), bit_mat, std::move(motion));
+    out.bit->set_torque_point(bit.face_center);
+    out.bit->enable_wear({cfg.real(kS, "wear_coefficient"), cfg.real(kS, "bit_hardness")});
     out.target_depth = cfg.real_or(kS, "target_depth", 0.25 * (e.top - e.bottom));
     const double given = cfg.real("simulation", "duration");
     out.dem.duration =

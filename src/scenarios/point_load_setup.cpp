@@ -6,6 +6,7 @@
 #include "io/collective_error.hpp"
 #include "mesh/generators.hpp"
 #include "mesh/generators_solids.hpp"
+#include "mesh/mesh_setup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -128,18 +129,9 @@ Fill check_fill(const config::Config& cfg, const dem::Solver& solver) {
   return {spec.region, spec.sizes.max_diameter()};
 }
 
-mesh::MeshBody* add_body(dem::Solver& solver, const std::string& name, mesh::TriMesh m,
-                         int material, std::unique_ptr<mesh::Motion> motion, MPI_Comm comm) {
-  auto body = std::make_unique<mesh::MeshBody>(name, std::move(m), material, std::move(motion),
-                                               solver.materials(), solver.settings().skin, comm);
-  mesh::MeshBody* raw = body.get();
-  solver.add_contributor(std::move(body));
-  return raw;
-}
-
 // Tube, floor and piston: the piston presses the fill to core_height, holds, and with the
 // floor backs off after bonding; all three touch nothing from the end of the release on.
-void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out, MPI_Comm comm) {
+void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out) {
   dem::Solver& solver = *out.dem.solver;
   const int mat =
       solver.materials().index(cfg.string(kS, "mould_material"), cfg.where(kS, "mould_material"));
@@ -176,16 +168,18 @@ void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out,
   press->append({T.bond, T.release_end, -back_off, 0.0});
   auto lower = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, -1.0}, floor.origin);
   lower->append({T.bond, T.release_end, back_off, 0.0});
-  out.tube = add_body(solver, "mould_tube", mesh::make_cylinder_inside(tube), mat,
-                      std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()), comm);
-  out.floor = add_body(solver, "mould_floor", mesh::make_plate(floor), mat, std::move(lower), comm);
-  out.piston = add_body(solver, "piston", mesh::make_plate(piston), mat, std::move(press), comm);
+  out.tube = mesh::add_mesh_body(solver, "mould_tube", mesh::make_cylinder_inside(tube), mat,
+                                 std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()));
+  out.floor =
+      mesh::add_mesh_body(solver, "mould_floor", mesh::make_plate(floor), mat, std::move(lower));
+  out.piston =
+      mesh::add_mesh_body(solver, "piston", mesh::make_plate(piston), mat, std::move(press));
   for (mesh::MeshBody* b : {out.tube, out.floor, out.piston}) b->retire_at(T.release_end);
 }
 
 // The platens' tips at the start: on the loading line through the core's centre, outside the
 // mould: above the piston's start and below the floor.
-void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& out, MPI_Comm comm) {
+void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& out) {
   dem::Solver& solver = *out.dem.solver;
   const int mat =
       solver.materials().index(cfg.string(kS, "platen_material"), cfg.where(kS, "platen_material"));
@@ -218,8 +212,9 @@ void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& ou
   auto fm_motion = std::make_unique<mesh::ProgramMotion>(out.axis, fixed.tip, out.axis * -1.0);
   out.moving_motion = mm_motion.get();
   out.fixed_motion = fm_motion.get();
-  out.moving = add_body(solver, "platen_moving", std::move(mm), mat, std::move(mm_motion), comm);
-  out.fixed = add_body(solver, "platen_fixed", std::move(fm), mat, std::move(fm_motion), comm);
+  out.moving =
+      mesh::add_mesh_body(solver, "platen_moving", std::move(mm), mat, std::move(mm_motion));
+  out.fixed = mesh::add_mesh_body(solver, "platen_fixed", std::move(fm), mat, std::move(fm_motion));
   out.clearance = cfg.real_or(kS, "clearance", 0.05 * d);
   out.approach_speed = cfg.real(kS, "approach_speed");
   out.loading_rate = cfg.real(kS, "loading_rate");
@@ -264,7 +259,7 @@ void check_set_up(const config::Config& cfg, const Fill& fill, const PointLoadSe
                                  need_hi.z * 1e3));
 }
 
-void build_here(const config::Config& cfg, MPI_Comm comm, PointLoadSetup& out) {
+void build_here(const config::Config& cfg, PointLoadSetup& out) {
   const Fill fill = check_fill(cfg, *out.dem.solver);
   out.core.base = fill.region.base;
   out.core.radius = fill.region.radius;
@@ -273,12 +268,12 @@ void build_here(const config::Config& cfg, MPI_Comm comm, PointLoadSetup& out) {
   check_set_up(cfg, fill, out);
   // From a sample file the test starts at t = 0 with the sample free: no mould, no bonding.
   if (out.sample.empty()) {
-    add_mould(cfg, fill, out, comm);
+    add_mould(cfg, fill, out);
     out.dem.bonds.time = out.times.bond;
   } else {
     out.dem.bonds.pending = false;
   }
-  add_platens(cfg, fill, out, comm);
+  add_platens(cfg, fill, out);
   // Last, so that it damps each grain's whole force.
   out.dem.solver->add_contributor(
       std::make_unique<dem::LocalDamping>(cfg.real(kS, "prep_damping"), out.times.load_start));
@@ -296,7 +291,7 @@ PointLoadSetup build_point_load(const config::Config& cfg, MPI_Comm comm) {
   PointLoadSetup out;
   out.dem =
       build_dem(cfg, comm, {cfg.string(kS, "mould_material"), cfg.string(kS, "platen_material")});
-  io::agree_on_input(comm, [&] { build_here(cfg, comm, out); });
+  io::agree_on_input(comm, [&] { build_here(cfg, out); });
   return out;
 }
 
