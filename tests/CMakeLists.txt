@@ -66,6 +66,11 @@ pstac_mpi_tests(test_mpi_core core pstac_core)
 pstac_mpi_tests(test_mpi_io io pstac_io)
 pstac_mpi_tests(test_mpi_dem dem pstac_scenarios)
 pstac_mpi_tests(test_mpi_studies studies pstac_studies)
+if(TARGET pstac_cfd)
+  pstac_unit_tests(test_cfd cfd pstac_cfd)
+  pstac_mpi_tests(test_mpi_cfd cfd pstac_cfd)
+  target_compile_definitions(test_mpi_cfd PRIVATE PSTAC_TEST_PETSC=1)
+endif()
 
 # Command-line and broken-config tests run the real executable (see tests/cli/).
 add_subdirectory(cli)

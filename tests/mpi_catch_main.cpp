@@ -6,6 +6,9 @@
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 #endif
+#ifdef PSTAC_TEST_PETSC
+#include "cfd/petsc_session.hpp"
+#endif
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
@@ -16,6 +19,9 @@ int main(int argc, char** argv) {
   const int rc = session.run(argc, argv);
   int worst = 0;
   MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+#ifdef PSTAC_TEST_PETSC
+  pstac::cfd::finalize_petsc(); // PETSc, started by the CFD tests, ends before MPI
+#endif
   MPI_Finalize();
   return worst;
 }

@@ -5,7 +5,12 @@
 #include "core/mpi_guard.hpp"
 #include "scenarios/registry.hpp"
 #include "studies/registration.hpp"
+#ifdef PSTAC_WITH_CFD
+#include "cfd/petsc_session.hpp"
+#include "cfd/registration.hpp"
+#endif
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -23,13 +28,25 @@ int run(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   studies::register_studies(); // the application assembles the registry (DESIGN.md)
+#ifdef PSTAC_WITH_CFD
+  cfd::register_cfd();
+#endif
 
   std::vector<std::pair<std::string, std::string>> names;
   for (const auto& s : scenarios::all()) names.emplace_back(s.name, s.help);
   CliOptions opt;
+  // PETSc options (-ksp_monitor, -pc_type hypre) are PETSc's, not CLI11's: the CFD solver
+  // reads them from the command line that the run context keeps.
+  const std::vector<std::string> all_args = command_line(argc, argv);
+  const std::vector<int> petsc_tokens = petsc_option_tokens(all_args, nullptr);
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i)
+    if (std::find(petsc_tokens.begin(), petsc_tokens.end(), i) == petsc_tokens.end())
+      args.push_back(argv[i]);
   // Help and version are printed by rank 0 only; every rank parses the same argv.
-  if (auto code = parse_cli(argc, argv, names, opt, rank == 0 ? std::cout : null_stream(),
-                            rank == 0 ? std::cerr : null_stream()))
+  if (auto code =
+          parse_cli(static_cast<int>(args.size()), args.data(), names, opt,
+                    rank == 0 ? std::cout : null_stream(), rank == 0 ? std::cerr : null_stream()))
     return *code;
 
   if (!opt.help_config.empty() || !opt.write_reference.empty()) {
@@ -98,6 +115,9 @@ int main(int argc, char** argv) {
   // saw it (prefixed with its rank when several run), and MPI_Abort stops the others so that
   // no rank waits forever in a collective.
   const int code = pstac::guarded_main(MPI_COMM_WORLD, [&] { return run(argc, argv); });
+#ifdef PSTAC_WITH_CFD
+  pstac::cfd::finalize_petsc(); // PETSc ends before MPI does
+#endif
   MPI_Finalize();
   return code;
 }

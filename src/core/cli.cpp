@@ -73,6 +73,25 @@ std::optional<int> parse_cli(int argc, char** argv, const ScenarioList& scenario
   return std::nullopt;
 }
 
+std::vector<int> petsc_option_tokens(const std::vector<std::string>& argv, std::string* joined) {
+  std::vector<int> out;
+  auto is_option = [](const std::string& t) {
+    return t.size() > 2 && t[0] == '-' && t[1] != '-' && t.find('_') != std::string::npos;
+  };
+  for (std::size_t i = 1; i < argv.size(); ++i) {
+    if (!is_option(argv[i])) continue;
+    out.push_back(static_cast<int>(i));
+    const bool has_value = i + 1 < argv.size() && !argv[i + 1].empty() && argv[i + 1][0] != '-' &&
+                           !argv[i + 1].ends_with(".ini");
+    if (has_value) out.push_back(static_cast<int>(++i));
+  }
+  if (joined) {
+    joined->clear();
+    for (int i : out) *joined += (joined->empty() ? "" : " ") + argv[i];
+  }
+  return out;
+}
+
 std::string version_text() {
   std::string out = std::string("pstac ") + build::version + " (git " + build::git_describe + ", " +
                     build::build_type + ", " + build::compiler + ")\n";

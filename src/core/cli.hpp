@@ -30,6 +30,12 @@ std::optional<int> parse_cli(int argc, char** argv, const ScenarioList& scenario
                              std::ostream& out_stream = std::cout,
                              std::ostream& err_stream = std::cerr);
 
+// PETSc options on pstac's command line, passed through to PETSc's options database: every
+// token that starts with one '-' and holds an '_' (-ksp_monitor, -pc_type), with the value
+// after it when that neither starts with '-' nor ends in .ini. Returns the indices (into argv)
+// of those tokens and values; `joined` gets them as one string ("-pc_type hypre -ksp_monitor").
+std::vector<int> petsc_option_tokens(const std::vector<std::string>& argv, std::string* joined);
+
 // "pstac 0.1.0 (git abc123, Release, GNU 12.2.0; HDF5 1.10.8 parallel; PETSc none; CUDA none)".
 std::string version_text();
 

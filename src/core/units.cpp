@@ -55,6 +55,9 @@ constexpr std::array units_table{
     Unit{Dim::EnergyDensity, "J/m3", 1.0, true},
     Unit{Dim::Frequency, "1/s", 1.0, true},
     Unit{Dim::Frequency, "Hz", 1.0, true},
+    Unit{Dim::Viscosity, "Pa.s", 1.0, true},
+    Unit{Dim::Viscosity, "mPa.s", 1e-3, true},
+    Unit{Dim::Viscosity, "cP", 1e-3, true},
 };
 
 bool is_space(char c) {
@@ -197,6 +200,8 @@ std::string dim_name(Dim dim) {
     return "an energy density";
   case Dim::Frequency:
     return "a frequency";
+  case Dim::Viscosity:
+    return "a dynamic viscosity";
   }
   return "a quantity";
 }

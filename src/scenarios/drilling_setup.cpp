@@ -81,7 +81,7 @@ void add_drilling_schema(config::Schema& schema) {
                      "lubricating film of film_thickness between the bit's face and the rock "
                      "resists the bit's advance by the Reynolds squeeze-film force of a disc, "
                      "3 pi mu R^4 v / (2 h^3), subtracted from the WoB."),
-      real_key("fluid_viscosity", Dim::None, "1e-3",
+      real_key("fluid_viscosity", Dim::Viscosity, "1e-3",
                "film: the fluid's viscosity mu in Pa s (water: "
                "1e-3).",
                0.0, 1e6),

@@ -25,7 +25,8 @@ enum class Dim {
   Energy,          // J
   SurfaceEnergy,   // J/m2
   EnergyDensity,   // J/m3
-  Frequency        // 1/s (rates: particles per second etc.)
+  Frequency,       // 1/s (rates: particles per second etc.)
+  Viscosity        // Pa.s, mPa.s, cP (dynamic viscosity)
 };
 
 struct KeySpec {

@@ -1,0 +1,212 @@
+#include "cfd/flow_output.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/h5_write.hpp"
+#include "parallel/gather.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace pstac::cfd {
+
+namespace {
+
+double comp(const Vec3& v, int a) {
+  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
+}
+
+// Index i with face(a, i) <= x < face(a, i + 1) over the domain's cells, or -1 outside.
+int cell_along(const FluidGrid& g, int a, double x) {
+  if (x < g.lo(a) || x > g.hi(a)) return -1;
+  int lo = 0, hi = g.cells(a);
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    (g.face(a, mid) <= x ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// Linear interpolation of a field at `loc` on local patch k, around cell `cell`, at x.
+double interpolate(const FluidGrid& g, const PatchArray& f, Loc loc, const std::array<int, 3>& cell,
+                   const Vec3& x) {
+  std::array<int, 3> i0{};
+  std::array<double, 3> t{};
+  for (int a = 0; a < 3; ++a) {
+    const double xa = comp(x, a);
+    if (g.dims() == 2 && a == 2) {
+      i0[a] = 0;
+      t[a] = 0.0;
+      continue;
+    }
+    if (face_axis(loc) == a) {
+      i0[a] = cell[a];
+      t[a] = (xa - g.face(a, i0[a])) / g.width(a, i0[a]);
+    } else {
+      i0[a] = xa >= g.centre(a, cell[a]) ? cell[a] : cell[a] - 1;
+      t[a] = (xa - g.centre(a, i0[a])) / g.centre_gap(a, i0[a] + 1);
+    }
+  }
+  double v = 0.0;
+  const int kz = g.dims() == 2 ? 1 : 2;
+  for (int dz = 0; dz < kz; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const double w = (dx ? t[0] : 1.0 - t[0]) * (dy ? t[1] : 1.0 - t[1]) *
+                         (kz == 1 ? 1.0 : (dz ? t[2] : 1.0 - t[2]));
+        v += w * f(i0[0] + dx, i0[1] + dy, i0[2] + dz);
+      }
+  return v;
+}
+
+} // namespace
+
+std::vector<std::array<double, 4>> sample_points(const FlowSolver& flow,
+                                                 const std::vector<Vec3>& points) {
+  const FluidLayout& layout = flow.layout();
+  const FluidGrid& g = layout.grid();
+  std::vector<int> local_of(layout.patch_count(), -1);
+  for (std::size_t k = 0; k < layout.local().size(); ++k)
+    local_of[layout.local()[k]] = static_cast<int>(k);
+  std::vector<double> values(points.size() * 4, 0.0), found(points.size(), 0.0);
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    std::array<int, 3> cell{}, pc{};
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      cell[a] = cell_along(g, a, comp(points[q], a));
+      if (cell[a] < 0)
+        inside = false;
+      else
+        pc[a] = layout.patch_along(a, cell[a]);
+    }
+    if (!inside) continue;
+    const int k = local_of[layout.patch_index(pc)];
+    if (k < 0) continue;
+    found[q] = 1.0;
+    for (int c = 0; c < g.dims(); ++c)
+      values[4 * q + c] =
+          interpolate(g, flow.velocity()[c][k], static_cast<Loc>(c), cell, points[q]);
+    values[4 * q + 3] = interpolate(g, flow.kinematic_pressure()[k], Loc::Centre, cell, points[q]);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                layout.comm());
+  MPI_Allreduce(MPI_IN_PLACE, found.data(), static_cast<int>(found.size()), MPI_DOUBLE, MPI_SUM,
+                layout.comm());
+  std::vector<std::array<double, 4>> out(points.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t q = 0; q < points.size(); ++q)
+    for (int c = 0; c < 4; ++c) out[q][c] = found[q] > 0.0 ? values[4 * q + c] : nan;
+  return out;
+}
+
+void write_probe_line(const FlowSolver& flow, const ProbeLine& line, double density,
+                      const std::filesystem::path& csv) {
+  std::vector<Vec3> pts;
+  const int n = std::max(2, line.points);
+  for (int i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / (n - 1);
+    pts.push_back(line.start + (line.end - line.start) * s);
+  }
+  const auto v = sample_points(flow, pts);
+  if (flow.layout().rank() != 0) return;
+  std::ostringstream out;
+  out << "s [m],x [m],y [m],z [m],u [m/s],v [m/s],w [m/s],p [Pa]\n";
+  const double len = std::sqrt(dot(line.end - line.start, line.end - line.start));
+  char buf[256];
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", len * i / (n - 1),
+                  pts[i].x, pts[i].y, pts[i].z, v[i][0], v[i][1], v[i][2], density * v[i][3]);
+    out << buf;
+  }
+  io::write_text_atomic(csv, out.str());
+}
+
+void write_fields_h5(const FlowSolver& flow, double density, const std::filesystem::path& h5) {
+  const FluidLayout& layout = flow.layout();
+  const FluidGrid& g = layout.grid();
+  // (linear cell index, u, v, w, p) for every owned cell.
+  std::vector<double> mine;
+  mine.reserve(5 * layout.owned_cells());
+  for (std::size_t kk = 0; kk < layout.local().size(); ++kk) {
+    const Patch& p = layout.local_patch(static_cast<int>(kk));
+    std::array<int, 3> x{};
+    for (x[2] = p.lo[2]; x[2] < p.lo[2] + p.n[2]; ++x[2])
+      for (x[1] = p.lo[1]; x[1] < p.lo[1] + p.n[1]; ++x[1])
+        for (x[0] = p.lo[0]; x[0] < p.lo[0] + p.n[0]; ++x[0]) {
+          mine.push_back(x[0] + static_cast<double>(g.cells(0)) *
+                                    (x[1] + static_cast<double>(g.cells(1)) * x[2]));
+          for (int c = 0; c < 3; ++c) {
+            if (c >= g.dims()) {
+              mine.push_back(0.0);
+              continue;
+            }
+            std::array<int, 3> y = x;
+            y[c] += 1;
+            mine.push_back(0.5 * (flow.velocity()[c][kk].at(x) + flow.velocity()[c][kk].at(y)));
+          }
+          mine.push_back(density * flow.kinematic_pressure()[kk].at(x));
+        }
+  }
+  const std::vector<double> all = parallel::gather_doubles(mine, layout.comm(), 0);
+  if (layout.rank() != 0) return;
+  const std::size_t n = static_cast<std::size_t>(g.total_cells());
+  std::vector<double> vel(3 * n), pres(n);
+  for (std::size_t r = 0; r + 4 < all.size(); r += 5) {
+    const auto i = static_cast<std::size_t>(all[r]);
+    for (int c = 0; c < 3; ++c) vel[3 * i + c] = all[r + 1 + c];
+    pres[i] = all[r + 4];
+  }
+  io::H5Handle file = io::h5::create_file(h5, MPI_COMM_NULL);
+  {
+    io::H5Handle d = io::h5::create_dataset(file.get(), "/velocity", H5T_IEEE_F64LE, n, 3);
+    io::h5::write_rows(d.get(), H5T_NATIVE_DOUBLE, vel.data(), 0, n, 3, false);
+    io::H5Handle q = io::h5::create_dataset(file.get(), "/pressure", H5T_IEEE_F64LE, n, 1);
+    io::h5::write_rows(q.get(), H5T_NATIVE_DOUBLE, pres.data(), 0, n, 1, false);
+    static const char* names[3] = {"/x", "/y", "/z"};
+    for (int a = 0; a < 3; ++a) {
+      std::vector<double> f(g.cells(a) + 1);
+      for (int i = 0; i <= g.cells(a); ++i) f[i] = g.face(a, i);
+      io::H5Handle c = io::h5::create_dataset(file.get(), names[a], H5T_IEEE_F64LE, f.size(), 1);
+      io::h5::write_rows(c.get(), H5T_NATIVE_DOUBLE, f.data(), 0, f.size(), 1, false);
+    }
+  }
+  io::h5::close_file(file, h5);
+}
+
+std::string fields_xdmf(const FluidGrid& g, const std::vector<std::string>& h5_names,
+                        const std::vector<double>& times) {
+  std::ostringstream x;
+  const long nx = g.cells(0), ny = g.cells(1), nz = g.cells(2);
+  const long n = nx * ny * nz;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"fluid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t s = 0; s < h5_names.size(); ++s) {
+    const std::string& f = h5_names[s];
+    x << "   <Grid Name=\"fluid_" << s << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << times[s] << "\"/>\n"
+      << "    <Topology TopologyType=\"3DRectMesh\" Dimensions=\"" << nz + 1 << " " << ny + 1 << " "
+      << nx + 1 << "\"/>\n"
+      << "    <Geometry GeometryType=\"VXVYVZ\">\n";
+    const char* axes[3] = {"x", "y", "z"};
+    const long dims[3] = {nx + 1, ny + 1, nz + 1};
+    for (int a = 0; a < 3; ++a)
+      x << "     <DataItem Dimensions=\"" << dims[a]
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << f << ":/" << axes[a]
+        << "</DataItem>\n";
+    x << "    </Geometry>\n"
+      << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n"
+      << "     <DataItem Dimensions=\"" << n
+      << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << f
+      << ":/velocity</DataItem>\n    </Attribute>\n"
+      << "    <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+      << "     <DataItem Dimensions=\"" << n
+      << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << f
+      << ":/pressure</DataItem>\n    </Attribute>\n   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  return x.str();
+}
+
+} // namespace pstac::cfd

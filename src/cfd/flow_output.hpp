@@ -1,0 +1,37 @@
+// Flow output: cell-centred fields as HDF5 + XDMF (ParaView), and line probes as CSV.
+#pragma once
+
+#include "cfd/flow_solver.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pstac::cfd {
+
+// The velocity (u, v, w) and the kinematic pressure at point x, interpolated linearly from
+// the staggered values; computed by the rank owning the cell there and shared with all ranks
+// (collective). Points outside the domain give NaN.
+std::vector<std::array<double, 4>> sample_points(const FlowSolver& flow,
+                                                 const std::vector<Vec3>& points);
+
+// One straight line of `points` samples from `start` to `end`, written as CSV
+// (s, x, y, z, u, v, w, p) with the pressure times `density`. Collective; rank 0 writes.
+struct ProbeLine {
+  std::string name;
+  Vec3 start, end;
+  int points = 101;
+};
+void write_probe_line(const FlowSolver& flow, const ProbeLine& line, double density,
+                      const std::filesystem::path& csv);
+
+// Cell-centred velocity and pressure gathered onto rank 0 and written to `h5` (datasets
+// /velocity N x 3, /pressure N, /x /y /z face coordinates); collective.
+void write_fields_h5(const FlowSolver& flow, double density, const std::filesystem::path& h5);
+
+// The XDMF index (3DRectMesh, cell-centred attributes) of fields files written at `times`;
+// `h5_names` relative to the .xdmf file.
+std::string fields_xdmf(const FluidGrid& grid, const std::vector<std::string>& h5_names,
+                        const std::vector<double>& times);
+
+} // namespace pstac::cfd

@@ -1,0 +1,133 @@
+#include "cfd/flow_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pstac::cfd {
+
+namespace {
+
+double comp(const Vec3& v, int a) {
+  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
+}
+
+template <class F> void for_owned_cells(const FluidLayout& layout, int k, F&& fn) {
+  const Patch& p = layout.local_patch(k);
+  std::array<int, 3> x{};
+  for (x[2] = p.lo[2]; x[2] < p.lo[2] + p.n[2]; ++x[2])
+    for (x[1] = p.lo[1]; x[1] < p.lo[1] + p.n[1]; ++x[1])
+      for (x[0] = p.lo[0]; x[0] < p.lo[0] + p.n[0]; ++x[0]) fn(x);
+}
+
+// Velocity component a at the centre of cell x (mean of its two faces).
+double centre_velocity(const VelocityParts& u, int k, int a, std::array<int, 3> x) {
+  const double lo = u[a][k].at(x);
+  x[a] += 1;
+  return 0.5 * (lo + u[a][k].at(x));
+}
+
+} // namespace
+
+FlowSolver::FlowSolver(const FluidLayout& layout, const Boundaries& bc,
+                       const FlowSettings& settings)
+    : layout_(layout), bc_(bc), settings_(settings) {
+  const int dims = layout.grid().dims();
+  for (int l = 0; l < 4; ++l)
+    if (l == 3 || l < dims) halo_[l] = std::make_unique<FluidHalo>(layout, static_cast<Loc>(l));
+  for (std::size_t k = 0; k < layout.local().size(); ++k) {
+    for (int c = 0; c < dims; ++c) {
+      u_[c].push_back(layout.make_array(static_cast<int>(k), static_cast<Loc>(c)));
+      std::fill(u_[c].back().values().begin(), u_[c].back().values().end(),
+                comp(settings.initial_velocity, c));
+      f_[c].push_back(u_[c].back());
+    }
+    p_.push_back(layout.make_array(static_cast<int>(k), Loc::Centre));
+  }
+  p_owned_.assign(layout.owned_cells(), 0.0);
+  const std::vector<PatchArray> number = cell_numbers(layout, *halo_[3]);
+  solver_ =
+      std::make_unique<PressureSolver>(layout.comm(), layout.owned_cells(), layout.first_cell(),
+                                       pressure_matrix(layout, bc_, number), !bc_.any_outflow(dims),
+                                       settings.rtol, settings.petsc_options);
+  fill_velocity_ghosts(u_);
+}
+
+void FlowSolver::fill_velocity_ghosts(VelocityParts& u) const {
+  for (int c = 0; c < layout_.grid().dims(); ++c) halo_[c]->exchange(u[c]);
+  apply_velocity_bc(layout_, bc_, u);
+}
+
+double FlowSolver::stable_dt() const {
+  const FluidGrid& g = layout_.grid();
+  const double nu = settings_.momentum.nu;
+  double limit = std::numeric_limits<double>::infinity();
+  for (std::size_t kk = 0; kk < layout_.local().size(); ++kk) {
+    const int k = static_cast<int>(kk);
+    for_owned_cells(layout_, k, [&](const std::array<int, 3>& x) {
+      double inv_h2 = 0.0, rate = 0.0, speed2 = 0.0;
+      for (int a = 0; a < g.dims(); ++a) {
+        const double h = g.width(a, x[a]);
+        std::array<int, 3> y = x;
+        y[a] += 1;
+        const double ua = std::max(std::fabs(u_[a][k].at(x)), std::fabs(u_[a][k].at(y)));
+        inv_h2 += 1.0 / (h * h);
+        rate += ua / h;
+        speed2 += ua * ua;
+      }
+      limit = std::min(limit, 1.0 / (2.0 * nu * inv_h2));
+      if (rate > 0.0) limit = std::min(limit, 1.0 / rate);
+      if (speed2 > 0.0) limit = std::min(limit, 2.0 * nu / speed2);
+    });
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &limit, 1, MPI_DOUBLE, MPI_MIN, layout_.comm());
+  return settings_.safety * limit;
+}
+
+StepStats FlowSolver::step(double dt) {
+  const int dims = layout_.grid().dims();
+  StepStats st;
+  tentative_velocity(layout_, bc_, settings_.momentum, dt, u_, f_);
+  for (int c = 0; c < dims; ++c) halo_[c]->exchange(f_[c]);
+  st.solve = solver_->solve(pressure_rhs(layout_, f_, dt), p_owned_);
+  std::size_t i = 0;
+  for (std::size_t kk = 0; kk < layout_.local().size(); ++kk)
+    for_owned_cells(layout_, static_cast<int>(kk),
+                    [&](const std::array<int, 3>& x) { p_[kk].at(x) = p_owned_[i++]; });
+  halo_[3]->exchange(p_);
+  apply_pressure_bc(layout_, bc_, p_);
+  // Keep u(n) in f's place to measure the change (f is not needed after the correction).
+  VelocityParts old = u_;
+  correct_velocity(layout_, bc_, f_, p_, dt, u_);
+  fill_velocity_ghosts(u_);
+  double change = 0.0;
+  for (int c = 0; c < dims; ++c)
+    for (std::size_t kk = 0; kk < u_[c].size(); ++kk) {
+      const auto& a = u_[c][kk].values();
+      const auto& b = old[c][kk].values();
+      for (std::size_t q = 0; q < a.size(); ++q) change = std::max(change, std::fabs(a[q] - b[q]));
+    }
+  MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, layout_.comm());
+  st.change = change;
+  st.divergence = max_divergence(layout_, u_);
+  time_ += dt;
+  ++steps_;
+  return st;
+}
+
+double FlowSolver::kinetic_energy() const {
+  const FluidGrid& g = layout_.grid();
+  double e = 0.0;
+  for (std::size_t kk = 0; kk < layout_.local().size(); ++kk) {
+    const int k = static_cast<int>(kk);
+    for_owned_cells(layout_, k, [&](const std::array<int, 3>& x) {
+      double u2 = 0.0;
+      for (int a = 0; a < g.dims(); ++a) u2 += std::pow(centre_velocity(u_, k, a, x), 2);
+      e += 0.5 * u2 * g.width(0, x[0]) * g.width(1, x[1]) * g.width(2, x[2]);
+    });
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &e, 1, MPI_DOUBLE, MPI_SUM, layout_.comm());
+  return e;
+}
+
+} // namespace pstac::cfd

@@ -1,0 +1,64 @@
+// FlowSolver: Chorin's projection on the MAC grid, one explicit step at a time, on all ranks.
+#pragma once
+
+#include "cfd/fluid_halo.hpp"
+#include "cfd/momentum.hpp"
+#include "cfd/pressure_solver.hpp"
+
+#include <memory>
+
+namespace pstac::cfd {
+
+struct FlowSettings {
+  MomentumParams momentum;
+  double safety = 0.5; // share of the stability limit taken as the time step
+  double rtol = 1e-8;  // pressure solve's relative tolerance
+  std::string petsc_options;
+  Vec3 initial_velocity; // uniform start (the boundary conditions are imposed on it)
+};
+
+struct StepStats {
+  SolveStats solve;
+  double change = 0.0;     // max |u(n+1) - u(n)| over the owned faces, all ranks
+  double divergence = 0.0; // after the correction (see max_divergence)
+};
+
+// Per step: tentative velocity F (momentum.hpp) from u with its ghosts filled, F's halo, the
+// pressure Poisson equation (the kinematic pressure p / rho), p's halo and boundary ghosts,
+// the correction u = F - dt grad p, then u's halo and boundary ghosts again, so that between
+// steps every ghost holds what outputs and probes read.
+class FlowSolver {
+public:
+  FlowSolver(const FluidLayout& layout, const Boundaries& bc, const FlowSettings& settings);
+
+  // The explicit scheme's limit times the safety factor: viscous 1 / (2 nu sum 1/h^2),
+  // advective 1 / sum(|u_a| / h_a), and central convection's 2 nu / |u|^2; collective.
+  double stable_dt() const;
+  StepStats step(double dt);
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const FluidLayout& layout() const { return layout_; }
+  const Boundaries& boundaries() const { return bc_; }
+  const VelocityParts& velocity() const { return u_; }
+  const std::vector<PatchArray>& kinematic_pressure() const { return p_; }
+  std::string solver_method() const { return solver_->method(); }
+  // Kinetic energy per density, 0.5 sum |u|^2 dV over the domain (centre-averaged); collective.
+  double kinetic_energy() const;
+
+private:
+  void fill_velocity_ghosts(VelocityParts& u) const;
+
+  const FluidLayout& layout_;
+  Boundaries bc_;
+  FlowSettings settings_;
+  std::array<std::unique_ptr<FluidHalo>, 4> halo_; // by Loc
+  VelocityParts u_, f_;
+  std::vector<PatchArray> p_;
+  std::vector<double> p_owned_;
+  std::unique_ptr<PressureSolver> solver_;
+  double time_ = 0.0;
+  long steps_ = 0;
+};
+
+} // namespace pstac::cfd

@@ -1,0 +1,46 @@
+#include "cfd/fluid_grid.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+
+namespace pstac::cfd {
+
+FluidGrid::FluidGrid(const std::array<AxisSpec, 3>& axes, int dims,
+                     const std::array<bool, 3>& periodic, int ghost, const std::string& where)
+    : dims_(dims) {
+  if (dims != 2 && dims != 3) throw InputError(where + ": dims must be 2 or 3");
+  static const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const bool flat = dims == 2 && a == 2;
+    AxisSpec s = axes[a];
+    if (flat) s.cells = 1;
+    n_[a] = s.cells;
+    g_[a] = flat ? 0 : ghost;
+    periodic_[a] = flat ? false : periodic[a];
+    const std::vector<double> f = face_coordinates(s, where + " " + names[a]);
+    if (!flat && n_[a] < ghost)
+      throw InputError(where + ": " + names[a] + " needs at least " + std::to_string(ghost) +
+                       " cells");
+    const int n = n_[a], g = g_[a];
+    face_[a].assign(n + 1 + 2 * g, 0.0);
+    for (int i = 0; i <= n; ++i) face_[a][i + g] = f[i];
+    for (int k = 1; k <= g; ++k) {
+      if (periodic_[a]) {
+        face_[a][g - k] = f[0] - (f[n] - f[n - k]);
+        face_[a][g + n + k] = f[n] + (f[k] - f[0]);
+      } else {
+        face_[a][g - k] = f[0] - (f[k] - f[0]);
+        face_[a][g + n + k] = f[n] + (f[n] - f[n - k]);
+      }
+    }
+  }
+}
+
+double FluidGrid::min_width(int a) const {
+  double w = width(a, 0);
+  for (int i = 1; i < n_[a]; ++i) w = std::min(w, width(a, i));
+  return w;
+}
+
+} // namespace pstac::cfd

@@ -1,0 +1,38 @@
+// The projection's pressure Poisson equation on the MAC grid: matrix, right-hand side, correction.
+#pragma once
+
+#include "cfd/boundary.hpp"
+#include "cfd/fluid_halo.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace pstac::cfd {
+
+struct MatrixEntry {
+  std::int64_t row, col;
+  double value;
+};
+
+// The rows of this rank's owned cells of -sum_faces A/h (p_nb - p) (symmetric positive
+// (semi-)definite): walls, inflows and symmetry planes are zero-gradient, an outflow side
+// holds p = 0 on its face, periodic sides couple across. `number` holds every cell's global
+// number (ghosts filled by the centre halo).
+std::vector<MatrixEntry> pressure_matrix(const FluidLayout& layout, const Boundaries& bc,
+                                         const std::vector<PatchArray>& number);
+
+// Global numbers of the owned cells in every centre array, ghosts filled from their owners.
+std::vector<PatchArray> cell_numbers(const FluidLayout& layout, const FluidHalo& centre_halo);
+
+// -(1/dt) sum_a A_a (F_a(i+1) - F_a(i)) per owned cell, in numbering order (F's ghosts filled).
+std::vector<double> pressure_rhs(const FluidLayout& layout, const VelocityParts& f, double dt);
+
+// u = F - dt grad p on the owned faces that are not fixed by a boundary condition (p's ghosts
+// filled, boundary ghosts included).
+void correct_velocity(const FluidLayout& layout, const Boundaries& bc, const VelocityParts& f,
+                      const std::vector<PatchArray>& p, double dt, VelocityParts& u);
+
+// Largest |div u| * cell volume / cell face area (a velocity) over the owned cells, all ranks.
+double max_divergence(const FluidLayout& layout, const VelocityParts& u);
+
+} // namespace pstac::cfd
