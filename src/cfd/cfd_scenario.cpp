@@ -69,7 +69,16 @@ struct FieldWriter {
 };
 
 int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  const FlowCase fc = read_flow_case(cfg);
+  // Every rank reads the same config, so every rank throws the same error: printed once.
+  const FlowCase fc = [&] {
+    try {
+      return read_flow_case(cfg);
+    } catch (const CollectiveInputError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw CollectiveInputError(e.what());
+    }
+  }();
   ensure_petsc(ctx.command_line);
   int nranks = 1;
   MPI_Comm_size(ctx.comm, &nranks);
@@ -81,6 +90,14 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   const bool talk = root && !ctx.quiet && !ctx.nested;
   const auto wall0 = std::chrono::steady_clock::now();
   FlowSolver flow(layout, fc.bc, fc.settings);
+  flow.set_bodies(make_bodies(fc, grid));
+  if (!fc.bodies.empty()) {
+    const double var = flow.body_width_variation();
+    if (talk && var > 0.05)
+      std::printf("pstac: warning: cell widths change by %.0f %% within two cells of an immersed "
+                  "body; the delta kernel assumes a uniform grid there\n",
+                  100.0 * var);
+  }
   if (root) {
     io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
     io::ProvenanceInput prov;
@@ -93,17 +110,48 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                 "nu = %.4g m^2/s\n",
                 grid.dims(), grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(),
                 nranks, flow.solver_method().c_str(), fc.settings.momentum.nu);
+  std::vector<io::Column> columns{{"step", ""},
+                                  {"time", "s"},
+                                  {"dt", "s"},
+                                  {"pressure_iterations", ""},
+                                  {"pressure_residual", ""},
+                                  {"max_change_rate", "m/s2"},
+                                  {"max_divergence", "m/s"},
+                                  {"kinetic_energy", "J"}};
+  const bool coefficients = fc.reference_speed > 0.0 && fc.reference_length > 0.0;
+  for (const BodySpec& b : fc.bodies) {
+    for (const char* q : {"fx", "fy", "fz"}) columns.push_back({b.name + "_" + q, "N"});
+    columns.push_back({b.name + "_torque_z", "N m"});
+    if (coefficients) {
+      columns.push_back({b.name + "_cd", ""});
+      columns.push_back({b.name + "_cl", ""});
+    }
+  }
+  for (const ProbePoint& p : fc.points) {
+    columns.push_back({p.name + "_p", "Pa"});
+    for (const char* q : {"u", "v", "w"}) columns.push_back({p.name + "_" + q, "m/s"});
+  }
+  // Force coefficients c = 2 F / (rho U^2 A), A = D L_z in 2D (per unit length) or the
+  // frontal area pi D^2 / 4 of a sphere in 3D.
+  const double area =
+      grid.dims() == 2 ? fc.reference_length * (grid.hi(2) - grid.lo(2))
+                       : 0.25 * 3.14159265358979323846 * fc.reference_length * fc.reference_length;
+  const double coef_scale =
+      coefficients ? 2.0 / (fc.density * fc.reference_speed * fc.reference_speed * area) : 0.0;
+  std::vector<Vec3> point_xyz;
+  for (const ProbePoint& p : fc.points) point_xyz.push_back(p.at);
+  auto observe = [&](std::vector<double>& row) {
+    for (const BodyLoad& l : flow.body_loads()) {
+      const Vec3 f = l.force * fc.density;
+      row.insert(row.end(), {f.x, f.y, f.z, l.torque.z * fc.density});
+      if (coefficients) row.insert(row.end(), {coef_scale * f.x, coef_scale * f.y});
+    }
+    const auto pv = sample_points(flow, point_xyz);
+    for (const auto& v : pv) row.insert(row.end(), {fc.density * v[3], v[0], v[1], v[2]});
+  };
   std::unique_ptr<io::TimeSeriesWriter> ts;
-  if (root)
-    ts = std::make_unique<io::TimeSeriesWriter>(dir.timeseries_csv(),
-                                                std::vector<io::Column>{{"step", ""},
-                                                                        {"time", "s"},
-                                                                        {"dt", "s"},
-                                                                        {"pressure_iterations", ""},
-                                                                        {"pressure_residual", ""},
-                                                                        {"max_change_rate", "m/s2"},
-                                                                        {"max_divergence", "m/s"},
-                                                                        {"kinetic_energy", "J"}});
+  if (root) ts = std::make_unique<io::TimeSeriesWriter>(dir.timeseries_csv(), columns);
+  std::vector<double> last_row;
   FieldWriter fields{flow, dir, fc.density, {}, {}};
   Progress progress(talk, fc.end_time, fc.progress_interval);
   double next_field = fc.field_interval > 0.0 ? fc.field_interval : fc.end_time * 2.0 + 1.0;
@@ -132,11 +180,19 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     total_its += last.solve.iterations;
     max_its = std::max(max_its, last.solve.iterations);
     const bool log_row = flow.steps() % 10 == 0;
-    const double ke = log_row ? flow.kinetic_energy() * fc.density : 0.0;
-    if (ts && log_row)
-      ts->append({static_cast<double>(flow.steps()), flow.time(), dt,
-                  static_cast<double>(last.solve.iterations), last.solve.residual, last.change / dt,
-                  last.divergence, ke});
+    if (log_row) {
+      std::vector<double> row{static_cast<double>(flow.steps()),
+                              flow.time(),
+                              dt,
+                              static_cast<double>(last.solve.iterations),
+                              last.solve.residual,
+                              last.change / dt,
+                              last.divergence,
+                              flow.kinetic_energy() * fc.density};
+      observe(row);
+      if (ts) ts->append(row);
+      last_row = row;
+    }
     if (flow.time() >= next_field * (1.0 - 1e-12)) {
       fields.write();
       next_field += fc.field_interval;
@@ -170,6 +226,9 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     s.set("cfd.patches", layout.patch_count());
     s.set("cfd.ranks", nranks);
     s.set("cfd.steps", flow.steps());
+    s.set("cfd.ab2_steps", flow.ab2_steps());
+    s.set("cfd.min_cell_width_m",
+          std::vector<double>{grid.min_width(0), grid.min_width(1), grid.min_width(2)});
     s.set("cfd.time_s", flow.time());
     s.set("cfd.first_dt_s", dt_first);
     s.set("cfd.stopped_by", stop);
@@ -182,6 +241,8 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     s.set("cfd.wall_time_s", wall);
     s.set("cfd.seconds_per_cell_step",
           wall / std::max(1.0, static_cast<double>(flow.steps()) * grid.total_cells()));
+    for (std::size_t c = 8; c < columns.size() && c < last_row.size(); ++c)
+      s.set("cfd.last." + columns[c].name, last_row[c]);
     s.write(dir.summary_json());
     if (!ctx.nested) {
       std::printf("pstac: cfd %ld steps to t = %.4g s (%s), %.1f pressure iterations per step "

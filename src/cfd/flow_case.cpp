@@ -36,17 +36,23 @@ void add_flow_schema(config::Schema& s) {
           3),
       required(key("lo", Type::Vec3, Dim::Length, "", "Lower corner of the fluid box.")),
       required(key("hi", Type::Vec3, Dim::Length, "", "Upper corner of the fluid box.")),
-      key("patch_cells", Type::Integer, Dim::None, "8",
+      key("patch_cells", Type::Integer, Dim::None, "16",
           "Cells per patch (the blocks the ranks own) along each axis, at least.", 2, 1e6),
   };
   for (int a = 0; a < 3; ++a) {
     const std::string x = kAxis[a];
     grid.keys.push_back(key("cells_" + x, Type::Integer, Dim::None, a == 2 ? "1" : "32",
                             "Cells along " + x + (a == 2 ? " (ignored in 2D)." : "."), 1, 1e8));
-    grid.keys.push_back(choice("grading_" + x, {"uniform", "geometric", "tanh"}, "uniform",
+    grid.keys.push_back(choice("grading_" + x, {"uniform", "geometric", "tanh", "core"}, "uniform",
                                "Cell sizes along " + x +
                                    ": uniform, geometric (each cell stretch_" + x +
-                                   " times the one before) or tanh stretching."));
+                                   " times the one before), tanh stretching, or core (cells_" + x +
+                                   " uniform cells from core_lo_" + x + " to core_hi_" + x +
+                                   ", then growing by stretch_" + x + " out to the box)."));
+    grid.keys.push_back(
+        real_key("core_lo_" + x, Dim::Length, "0", "core: start of the uniform core."));
+    grid.keys.push_back(
+        real_key("core_hi_" + x, Dim::Length, "0", "core: end of the uniform core."));
     grid.keys.push_back(real_key("stretch_" + x, Dim::None, "1",
                                  "geometric: width ratio of neighbouring cells; tanh: beta "
                                  "(larger packs the small cells more tightly).",
@@ -86,6 +92,10 @@ void add_flow_schema(config::Schema& s) {
                "Fixed time step (0: the explicit scheme's stable step times safety, every step).",
                0.0, kInf),
       real_key("safety", Dim::None, "0.5", "Share of the stable time step taken.", 1e-3, 1.0),
+      config::choice("time_scheme", {"auto", "ab2", "euler"}, "auto",
+                     "Explicit momentum terms: forward Euler (limited by 2 nu / |u|^2 too), "
+                     "Adams-Bashforth 2 (half Euler's viscous limit), or auto: each step the "
+                     "one that allows the longer step."),
       real_key("upwind", Dim::None, "0",
                "Share of first-order upwinding blended into the central convection (0-1).", 0.0,
                1.0),
@@ -100,7 +110,38 @@ void add_flow_schema(config::Schema& s) {
           "PETSc options for the pressure solve (e.g. -pc_type hypre -ksp_monitor); the "
           "command line's PETSc options override them."),
       key("initial_velocity", Type::Vec3, Dim::Velocity, "(0, 0, 0)", "Uniform initial velocity."),
+      key("forcing_iterations", Type::Integer, Dim::None, "1",
+          "Direct-forcing passes per step for immersed bodies (more: tighter no-slip).", 1, 20),
+      real_key("reference_speed", Dim::Velocity, "0",
+               "U of the force coefficients c = 2 F / (rho U^2 D [L_z]) in the time series (0: "
+               "none).",
+               0.0, kInf),
+      real_key("reference_length", Dim::Length, "0",
+               "D of the force coefficients (the cylinder's or sphere's diameter).", 0.0, kInf),
   };
+  auto& body = s.section("body");
+  body.family = true;
+  body.help = "An immersed rigid body [body.NAME]: direct forcing through markers on its surface; "
+              "its force and torque go to the time series.";
+  body.keys = {
+      choice("shape", {"cylinder", "sphere"}, "cylinder",
+             "cylinder (axis along z, through the whole box) or sphere."),
+      required(key("centre", Type::Vec3, Dim::Length, "", "Centre (on the axis for a cylinder).")),
+      required(real_key("radius", Dim::Length, "", "Radius.", 0.0, kInf)),
+      key("velocity", Type::Vec3, Dim::Velocity, "(0, 0, 0)", "Translation velocity."),
+      key("angular_velocity", Type::Vec3, Dim::AngularVelocity, "(0, 0, 0)",
+          "Rotation about its centre."),
+      real_key("marker_spacing", Dim::None, "1", "Distance between markers, in cell widths.", 0.2,
+               3.0),
+      real_key("marker_retraction", Dim::None, "0.3",
+               "Markers this many cell widths inside the surface: the diffuse forcing makes a "
+               "body act larger by about that much (Breugem 2012 found 0.3 for this kernel).",
+               0.0, 1.0),
+  };
+  auto& point = s.section("point");
+  point.family = true;
+  point.help = "A probe point [point.NAME]: pressure and velocity there in the time series.";
+  point.keys = {required(key("at", Type::Vec3, Dim::Length, "", "Where."))};
   auto& line = s.section("line");
   line.family = true;
   line.help = "A probe line [line.NAME]: velocity and pressure at evenly spaced points, written to "
@@ -128,6 +169,20 @@ FlowCase read_flow_case(const config::Config& cfg) {
     s.grading = grading_from_name(cfg.string("grid", "grading_" + x));
     s.stretch = cfg.real("grid", "stretch_" + x);
     s.cluster = cluster_from_name(cfg.string("grid", "cluster_" + x));
+    s.core_lo = cfg.real("grid", "core_lo_" + x);
+    s.core_hi = cfg.real("grid", "core_hi_" + x);
+    const bool flat = fc.dims == 2 && a == 2;
+    if (!flat && s.cells < 2)
+      throw InputError(cfg.where("grid", "cells_" + x) + ": at least 2 cells (the ghost layers)");
+    if (!flat && s.grading == Grading::Core) {
+      if (!(s.core_lo >= s.lo && s.core_hi <= s.hi && s.core_hi > s.core_lo))
+        throw InputError(cfg.where("grid", "core_hi_" + x) + ": the uniform core [" +
+                         std::to_string(s.core_lo) + ", " + std::to_string(s.core_hi) +
+                         "] must lie inside the box along " + x + " and be longer than 0");
+      if (!(s.stretch >= 1.0))
+        throw InputError(cfg.where("grid", "stretch_" + x) +
+                         ": a core grading grows the cells outside the core: stretch >= 1");
+    }
     if (s.grading == Grading::Geometric && s.stretch == 1.0) s.grading = Grading::Uniform;
     if (s.grading == Grading::Tanh && !(s.stretch > 0.0))
       throw InputError(cfg.where("grid", "stretch_" + x) + ": tanh grading needs stretch > 0");
@@ -149,8 +204,9 @@ FlowCase read_flow_case(const config::Config& cfg) {
     const bool p0 = fc.bc.side[a][0].kind == SideKind::Periodic;
     const bool p1 = fc.bc.side[a][1].kind == SideKind::Periodic;
     if (p0 != p1)
-      throw InputError(cfg.where("boundary", std::string(kAxis[a]) + (p0 ? "_hi" : "_lo")) +
-                       ": periodic needs both sides of the axis periodic");
+      throw InputError(cfg.where("boundary", std::string(kAxis[a]) + (p0 ? "_lo" : "_hi")) +
+                       ": periodic needs both sides of the axis periodic (set " + kAxis[a] +
+                       (p0 ? "_hi" : "_lo") + " = periodic too)");
     fc.periodic[a] = p0;
   }
   fc.density = cfg.real("fluid", "density");
@@ -161,6 +217,10 @@ FlowCase read_flow_case(const config::Config& cfg) {
   fc.settings.momentum.acceleration = cfg.vec3("fluid", "gravity");
   fc.settings.momentum.upwind = cfg.real("cfd", "upwind");
   fc.settings.safety = cfg.real("cfd", "safety");
+  const std::string scheme = cfg.string("cfd", "time_scheme");
+  fc.settings.scheme = scheme == "ab2"     ? FlowSettings::Scheme::AB2
+                       : scheme == "euler" ? FlowSettings::Scheme::Euler
+                                           : FlowSettings::Scheme::Auto;
   fc.settings.rtol = cfg.real("cfd", "pressure_rtol");
   fc.settings.petsc_options = cfg.string("cfd", "petsc_options");
   fc.settings.initial_velocity = cfg.vec3("cfd", "initial_velocity");
@@ -175,7 +235,65 @@ FlowCase read_flow_case(const config::Config& cfg) {
     fc.lines.push_back({name, cfg.vec3(sec, "start"), cfg.vec3(sec, "end"),
                         static_cast<int>(cfg.integer(sec, "points"))});
   }
+  for (const std::string& name : cfg.instances("body")) {
+    const std::string sec = "body." + name;
+    BodySpec b;
+    b.name = name;
+    b.shape = cfg.string(sec, "shape");
+    b.centre = cfg.vec3(sec, "centre");
+    b.radius = cfg.real(sec, "radius");
+    if (!(b.radius > 0.0)) throw InputError(cfg.where(sec, "radius") + ": must be > 0");
+    b.velocity = cfg.vec3(sec, "velocity");
+    b.angular_velocity = cfg.vec3(sec, "angular_velocity");
+    b.spacing = cfg.real(sec, "marker_spacing");
+    b.retraction = cfg.real(sec, "marker_retraction");
+    for (int a = 0; a < fc.dims; ++a)
+      if (comp(b.centre, a) - b.radius < fc.axes[a].lo ||
+          comp(b.centre, a) + b.radius > fc.axes[a].hi)
+        throw InputError(cfg.where(sec, "centre") + ": the body reaches outside the fluid box");
+    if (fc.dims == 2 && b.shape == "sphere")
+      throw InputError(cfg.where(sec, "shape") + ": a sphere needs [grid] dims = 3");
+    fc.bodies.push_back(b);
+  }
+  for (const std::string& name : cfg.instances("point"))
+    fc.points.push_back({name, cfg.vec3("point." + name, "at")});
+  fc.settings.forcing_iterations = static_cast<int>(cfg.integer("cfd", "forcing_iterations"));
+  fc.reference_speed = cfg.real("cfd", "reference_speed");
+  fc.reference_length = cfg.real("cfd", "reference_length");
   return fc;
+}
+
+std::vector<ImmersedBody> make_bodies(const FlowCase& fc, const FluidGrid& grid) {
+  std::vector<ImmersedBody> out;
+  for (const BodySpec& b : fc.bodies) {
+    // The cell width at the centre (the grid should be uniform around the body).
+    double h = 0.0;
+    for (int a = 0; a < grid.dims(); ++a) {
+      int i = 0;
+      while (i + 1 < grid.cells(a) && grid.face(a, i + 1) <= comp(b.centre, a)) ++i;
+      h = std::max(h, grid.width(a, i));
+    }
+    const double length = grid.hi(2) - grid.lo(2);
+    const double r = b.radius - b.retraction * h;
+    if (!(r > 0.5 * h))
+      throw InputError("[body." + b.name +
+                       "]: the radius is less than a cell width; refine the "
+                       "grid around the body");
+    ImmersedBody body =
+        b.shape == "sphere"
+            ? sphere_body(b.name, b.centre, r, b.spacing * h, h)
+            : cylinder_body(
+                  b.name, b.centre, r, length,
+                  grid.dims() == 2
+                      ? 1
+                      : std::max(1, static_cast<int>(std::lround(length / (b.spacing * h)))),
+                  b.spacing * h, h);
+    if (b.shape == "cylinder") body.centre.z = 0.5 * (grid.lo(2) + grid.hi(2));
+    body.velocity = b.velocity;
+    body.angular_velocity = b.angular_velocity;
+    out.push_back(std::move(body));
+  }
+  return out;
 }
 
 } // namespace pstac::cfd

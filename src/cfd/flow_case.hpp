@@ -13,6 +13,22 @@
 
 namespace pstac::cfd {
 
+// An immersed rigid body [body.NAME] (see immersed_body.hpp).
+struct BodySpec {
+  std::string name;
+  std::string shape; // cylinder (along z) or sphere
+  Vec3 centre, velocity, angular_velocity;
+  double radius = 0.0;
+  double spacing = 1.0;    // marker spacing in cell widths
+  double retraction = 0.3; // markers this many cell widths inside the surface
+};
+
+// A probe point [point.NAME]: its pressure and velocity go to the time series.
+struct ProbePoint {
+  std::string name;
+  Vec3 at;
+};
+
 struct FlowCase {
   std::array<AxisSpec, 3> axes;
   int dims = 2;
@@ -28,7 +44,14 @@ struct FlowCase {
   double field_interval = 0.0;    // 0: fields at the end only
   double progress_interval = 5.0; // wall seconds
   std::vector<ProbeLine> lines;
+  std::vector<BodySpec> bodies;
+  std::vector<ProbePoint> points;
+  double reference_speed = 0.0;  // force coefficients' U (0: none)
+  double reference_length = 0.0; // and their length (diameter); per unit z-length in 2D
 };
+
+// The bodies' markers on this grid: spacing in units of the cell width at the body's centre.
+std::vector<ImmersedBody> make_bodies(const FlowCase& fc, const FluidGrid& grid);
 
 // Adds the fluid sections to a scenario's schema.
 void add_flow_schema(config::Schema& schema);

@@ -31,21 +31,23 @@ double centre_velocity(const VelocityParts& u, int k, int a, std::array<int, 3> 
 
 FlowSolver::FlowSolver(const FluidLayout& layout, const Boundaries& bc,
                        const FlowSettings& settings)
-    : layout_(layout), bc_(bc), settings_(settings) {
+    : layout_(layout), bc_(bc), settings_(settings), forcing_(layout, settings.forcing_iterations) {
   const int dims = layout.grid().dims();
-  for (int l = 0; l < 4; ++l)
-    if (l == 3 || l < dims) halo_[l] = std::make_unique<FluidHalo>(layout, static_cast<Loc>(l));
+  for (int c = 0; c < dims; ++c)
+    face_halo_[c] = std::make_unique<FluidHalo>(layout, static_cast<Loc>(c));
+  centre_halo_ = std::make_unique<FluidHalo>(layout, Loc::Centre);
   for (std::size_t k = 0; k < layout.local().size(); ++k) {
     for (int c = 0; c < dims; ++c) {
       u_[c].push_back(layout.make_array(static_cast<int>(k), static_cast<Loc>(c)));
       std::fill(u_[c].back().values().begin(), u_[c].back().values().end(),
                 comp(settings.initial_velocity, c));
       f_[c].push_back(u_[c].back());
+      rate_[c].push_back(layout.make_array(static_cast<int>(k), static_cast<Loc>(c)));
     }
     p_.push_back(layout.make_array(static_cast<int>(k), Loc::Centre));
   }
   p_owned_.assign(layout.owned_cells(), 0.0);
-  const std::vector<PatchArray> number = cell_numbers(layout, *halo_[3]);
+  const std::vector<PatchArray> number = cell_numbers(layout, *centre_halo_);
   solver_ =
       std::make_unique<PressureSolver>(layout.comm(), layout.owned_cells(), layout.first_cell(),
                                        pressure_matrix(layout, bc_, number), !bc_.any_outflow(dims),
@@ -54,14 +56,20 @@ FlowSolver::FlowSolver(const FluidLayout& layout, const Boundaries& bc,
 }
 
 void FlowSolver::fill_velocity_ghosts(VelocityParts& u) const {
-  for (int c = 0; c < layout_.grid().dims(); ++c) halo_[c]->exchange(u[c]);
+  for (int c = 0; c < layout_.grid().dims(); ++c) face_halo_[c]->exchange(u[c]);
   apply_velocity_bc(layout_, bc_, u);
 }
 
-double FlowSolver::stable_dt() const {
+void FlowSolver::set_bodies(std::vector<ImmersedBody> bodies) {
+  bodies_ = std::move(bodies);
+  loads_.assign(bodies_.size(), BodyLoad{});
+}
+
+FlowSolver::Limits FlowSolver::limits() const {
   const FluidGrid& g = layout_.grid();
   const double nu = settings_.momentum.nu;
-  double limit = std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  double visc = inf, adv = inf, central = inf;
   for (std::size_t kk = 0; kk < layout_.local().size(); ++kk) {
     const int k = static_cast<int>(kk);
     for_owned_cells(layout_, k, [&](const std::array<int, 3>& x) {
@@ -75,26 +83,47 @@ double FlowSolver::stable_dt() const {
         rate += ua / h;
         speed2 += ua * ua;
       }
-      limit = std::min(limit, 1.0 / (2.0 * nu * inv_h2));
-      if (rate > 0.0) limit = std::min(limit, 1.0 / rate);
-      if (speed2 > 0.0) limit = std::min(limit, 2.0 * nu / speed2);
+      visc = std::min(visc, 1.0 / (2.0 * nu * inv_h2));
+      if (rate > 0.0) adv = std::min(adv, 1.0 / rate);
+      if (speed2 > 0.0) central = std::min(central, 2.0 * nu / speed2);
     });
   }
-  MPI_Allreduce(MPI_IN_PLACE, &limit, 1, MPI_DOUBLE, MPI_MIN, layout_.comm());
-  return settings_.safety * limit;
+  double m[3] = {visc, adv, central};
+  MPI_Allreduce(MPI_IN_PLACE, m, 3, MPI_DOUBLE, MPI_MIN, layout_.comm());
+  return {std::min({m[0], m[1], m[2]}), std::min(0.5 * m[0], m[1])};
+}
+
+double FlowSolver::stable_dt() const {
+  const Limits l = limits();
+  switch (settings_.scheme) {
+  case FlowSettings::Scheme::Euler:
+    return settings_.safety * l.euler;
+  case FlowSettings::Scheme::AB2:
+    return settings_.safety * l.ab2;
+  case FlowSettings::Scheme::Auto:
+    break;
+  }
+  return settings_.safety * std::max(l.euler, l.ab2);
 }
 
 StepStats FlowSolver::step(double dt) {
   const int dims = layout_.grid().dims();
   StepStats st;
-  tentative_velocity(layout_, bc_, settings_.momentum, dt, u_, f_);
-  for (int c = 0; c < dims; ++c) halo_[c]->exchange(f_[c]);
+  bool ab2 = settings_.scheme == FlowSettings::Scheme::AB2;
+  if (settings_.scheme == FlowSettings::Scheme::Auto)
+    ab2 = dt > settings_.safety * limits().euler * (1.0 + 1e-12);
+  // The rate is kept every step, so that AB2 may follow an Euler step.
+  tentative_velocity(layout_, bc_, settings_.momentum, dt, u_, f_, &rate_, ab2 ? prev_dt_ : 0.0);
+  prev_dt_ = dt;
+  if (ab2) ++ab2_steps_;
+  for (int c = 0; c < dims; ++c) face_halo_[c]->exchange(f_[c]);
+  if (!bodies_.empty()) loads_ = forcing_.apply(bodies_, face_halo_, dt, f_);
   st.solve = solver_->solve(pressure_rhs(layout_, f_, dt), p_owned_);
   std::size_t i = 0;
   for (std::size_t kk = 0; kk < layout_.local().size(); ++kk)
     for_owned_cells(layout_, static_cast<int>(kk),
                     [&](const std::array<int, 3>& x) { p_[kk].at(x) = p_owned_[i++]; });
-  halo_[3]->exchange(p_);
+  centre_halo_->exchange(p_);
   apply_pressure_bc(layout_, bc_, p_);
   // Keep u(n) in f's place to measure the change (f is not needed after the correction).
   VelocityParts old = u_;
@@ -110,6 +139,7 @@ StepStats FlowSolver::step(double dt) {
   MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, layout_.comm());
   st.change = change;
   st.divergence = max_divergence(layout_, u_);
+  for (ImmersedBody& b : bodies_) b.advance(dt);
   time_ += dt;
   ++steps_;
   return st;

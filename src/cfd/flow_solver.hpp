@@ -1,6 +1,7 @@
 // FlowSolver: Chorin's projection on the MAC grid, one explicit step at a time, on all ranks.
 #pragma once
 
+#include "cfd/direct_forcing.hpp"
 #include "cfd/fluid_halo.hpp"
 #include "cfd/momentum.hpp"
 #include "cfd/pressure_solver.hpp"
@@ -14,7 +15,12 @@ struct FlowSettings {
   double safety = 0.5; // share of the stability limit taken as the time step
   double rtol = 1e-8;  // pressure solve's relative tolerance
   std::string petsc_options;
-  Vec3 initial_velocity; // uniform start (the boundary conditions are imposed on it)
+  Vec3 initial_velocity;      // uniform start (the boundary conditions are imposed on it)
+  int forcing_iterations = 1; // direct-forcing passes per step (immersed bodies)
+  // Explicit momentum terms: forward Euler, Adams-Bashforth 2, or each step the one whose
+  // stability limit allows the longer step (viscous-bound grids favour Euler, AB2 lifts
+  // Euler's 2 nu / |u|^2 bound of central convection).
+  enum class Scheme { Euler, AB2, Auto } scheme = Scheme::Auto;
 };
 
 struct StepStats {
@@ -24,15 +30,17 @@ struct StepStats {
 };
 
 // Per step: tentative velocity F (momentum.hpp) from u with its ghosts filled, F's halo, the
-// pressure Poisson equation (the kinematic pressure p / rho), p's halo and boundary ghosts,
-// the correction u = F - dt grad p, then u's halo and boundary ghosts again, so that between
-// steps every ghost holds what outputs and probes read.
+// immersed bodies' direct forcing (direct_forcing.hpp), the pressure Poisson equation (the
+// kinematic pressure p / rho), p's halo and boundary ghosts, the correction u = F - dt grad p, then
+// u's halo and boundary ghosts again, so that between steps every ghost holds what outputs and
+// probes read.
 class FlowSolver {
 public:
   FlowSolver(const FluidLayout& layout, const Boundaries& bc, const FlowSettings& settings);
 
-  // The explicit scheme's limit times the safety factor: viscous 1 / (2 nu sum 1/h^2),
-  // advective 1 / sum(|u_a| / h_a), and central convection's 2 nu / |u|^2; collective.
+  // The explicit scheme's limit times the safety factor: advective 1 / sum(|u_a| / h_a) and
+  // viscous 1 / (2 nu sum 1/h^2) (half that under AB2), and under forward Euler also central
+  // convection's 2 nu / |u|^2 (under Auto, the larger of the two schemes'); collective.
   double stable_dt() const;
   StepStats step(double dt);
 
@@ -41,8 +49,16 @@ public:
   const FluidLayout& layout() const { return layout_; }
   const Boundaries& boundaries() const { return bc_; }
   const VelocityParts& velocity() const { return u_; }
+  // Immersed bodies (moved rigidly every step by their velocity and angular velocity) and
+  // the loads of the last step on them, per unit density.
+  void set_bodies(std::vector<ImmersedBody> bodies);
+  const std::vector<ImmersedBody>& bodies() const { return bodies_; }
+  const std::vector<BodyLoad>& body_loads() const { return loads_; }
+  // Largest relative change of cell width within the kernel's reach of a marker.
+  double body_width_variation() const { return forcing_.width_variation_near(bodies_); }
   const std::vector<PatchArray>& kinematic_pressure() const { return p_; }
   std::string solver_method() const { return solver_->method(); }
+  long ab2_steps() const { return ab2_steps_; } // steps taken with AB2 so far
   // Kinetic energy per density, 0.5 sum |u|^2 dV over the domain (centre-averaged); collective.
   double kinetic_energy() const;
 
@@ -52,8 +68,18 @@ private:
   const FluidLayout& layout_;
   Boundaries bc_;
   FlowSettings settings_;
-  std::array<std::unique_ptr<FluidHalo>, 4> halo_; // by Loc
-  VelocityParts u_, f_;
+  FaceHalos face_halo_;
+  std::unique_ptr<FluidHalo> centre_halo_;
+  DirectForcing forcing_;
+  std::vector<ImmersedBody> bodies_;
+  std::vector<BodyLoad> loads_;
+  VelocityParts u_, f_, rate_;
+  double prev_dt_ = 0.0;
+  long ab2_steps_ = 0;
+  struct Limits {
+    double euler, ab2;
+  };
+  Limits limits() const; // stable steps of both schemes, without the safety factor
   std::vector<PatchArray> p_;
   std::vector<double> p_owned_;
   std::unique_ptr<PressureSolver> solver_;

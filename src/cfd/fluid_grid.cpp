@@ -14,11 +14,14 @@ FluidGrid::FluidGrid(const std::array<AxisSpec, 3>& axes, int dims,
   for (int a = 0; a < 3; ++a) {
     const bool flat = dims == 2 && a == 2;
     AxisSpec s = axes[a];
-    if (flat) s.cells = 1;
-    n_[a] = s.cells;
+    if (flat) {
+      s.cells = 1;
+      s.grading = Grading::Uniform;
+    }
+    const std::vector<double> f = face_coordinates(s, where + " " + names[a]);
+    n_[a] = static_cast<int>(f.size()) - 1;
     g_[a] = flat ? 0 : ghost;
     periodic_[a] = flat ? false : periodic[a];
-    const std::vector<double> f = face_coordinates(s, where + " " + names[a]);
     if (!flat && n_[a] < ghost)
       throw InputError(where + ": " + names[a] + " needs at least " + std::to_string(ghost) +
                        " cells");

@@ -6,7 +6,7 @@
 
 namespace pstac::cfd {
 
-enum class Grading { Uniform, Geometric, Tanh };
+enum class Grading { Uniform, Geometric, Tanh, Core };
 // Where the small cells are: at the low end, the high end, or both ends (symmetric).
 enum class Cluster { Low, High, Both };
 
@@ -18,10 +18,14 @@ struct AxisSpec {
   // Tanh: the stretching parameter beta (> 0; larger packs the cells more tightly).
   double stretch = 1.0;
   Cluster cluster = Cluster::Both;
+  // Core: `cells` uniform cells over [core_lo, core_hi], then cells growing by at most the
+  // ratio `stretch` out to lo and hi (as many as that takes; the ratio is lowered a little so
+  // that the last cell ends on the boundary). For a body in a large domain.
+  double core_lo = 0.0, core_hi = 0.0;
 };
 
-// cells + 1 increasing face coordinates, the first lo and the last hi exactly. Throws
-// InputError (prefixed by `where`) for a spec that cannot be graded.
+// Increasing face coordinates (cells + 1 of them, or more for a core grading), the first lo and the
+// last hi exactly. Throws InputError (prefixed by `where`) for a spec that cannot be graded.
 std::vector<double> face_coordinates(const AxisSpec& spec, const std::string& where);
 
 Grading grading_from_name(const std::string& name);

@@ -73,14 +73,24 @@ double momentum_rate(const FluidGrid& g, const MomentumParams& mp, const Velocit
 } // namespace
 
 void tentative_velocity(const FluidLayout& layout, const Boundaries& bc, const MomentumParams& mp,
-                        double dt, const VelocityParts& u, VelocityParts& f) {
+                        double dt, const VelocityParts& u, VelocityParts& f, VelocityParts* rate,
+                        double prev_dt) {
+  const double r = prev_dt > 0.0 ? dt / prev_dt : 0.0;
+  const double now = 1.0 + 0.5 * r, before = -0.5 * r;
   const FluidGrid& g = layout.grid();
   const int dims = g.dims();
   for (std::size_t kk = 0; kk < layout.local().size(); ++kk) {
     const int k = static_cast<int>(kk);
     for (int c = 0; c < dims; ++c) {
       for_interior_faces(layout, k, c, [&](const std::array<int, 3>& x) {
-        f[c][k].at(x) = u[c][k].at(x) + dt * momentum_rate(g, mp, u, k, c, x);
+        const double rn = momentum_rate(g, mp, u, k, c, x);
+        if (!rate) {
+          f[c][k].at(x) = u[c][k].at(x) + dt * rn;
+          return;
+        }
+        double& prev = (*rate)[c][k].at(x);
+        f[c][k].at(x) = u[c][k].at(x) + dt * (now * rn + before * prev);
+        prev = rn;
       });
       // Boundary faces of component c (on the sides normal to c).
       for (int h = 0; h < 2; ++h) {

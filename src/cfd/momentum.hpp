@@ -15,8 +15,15 @@ struct MomentumParams {
 // finite-volume form on the graded grid (the control volume of face i spans the centres of
 // cells i-1 and i); boundary faces get F = u, outflow faces F of the face inside. Needs u's
 // ghosts filled (halo, then boundary conditions).
+//
+// Time scheme: with `rate` null, forward Euler. Otherwise Adams-Bashforth 2 with variable steps:
+// `rate` holds the previous step's d(u)/dt on entry (prev_dt > 0; with prev_dt = 0 this step
+// is Euler) and this step's on return, F = u + dt ((1 + r/2) R(n) - (r/2) R(n-1)), r = dt /
+// prev_dt. AB2 lifts forward Euler's limit dt < 2 nu / |u|^2 of central convection, so that
+// the advective CFL number sets the step.
 void tentative_velocity(const FluidLayout& layout, const Boundaries& bc, const MomentumParams& mp,
-                        double dt, const VelocityParts& u, VelocityParts& f);
+                        double dt, const VelocityParts& u, VelocityParts& f,
+                        VelocityParts* rate = nullptr, double prev_dt = 0.0);
 
 // Loops over the faces of component c that local patch k updates (owned, not on a boundary).
 template <class F> void for_interior_faces(const FluidLayout& layout, int k, int c, F&& fn) {

@@ -57,7 +57,14 @@ PressureSolver::PressureSolver(MPI_Comm comm, std::int64_t local_rows, std::int6
   check(KSPSetType(m.ksp, KSPCG), "KSPSetType");
   PC pc = nullptr;
   check(KSPGetPC(m.ksp, &pc), "KSPGetPC");
+  // BoomerAMG where PETSc has hypre: on the graded cylinder grid it takes 6 CG iterations a step
+  // where GAMG's defaults take 34 (half the wall time of the whole step); GAMG otherwise.
+#ifdef PETSC_HAVE_HYPRE
+  check(PCSetType(pc, PCHYPRE), "PCSetType");
+  check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+#else
   check(PCSetType(pc, PCGAMG), "PCSetType");
+#endif
   check(KSPSetTolerances(m.ksp, rtol, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
   check(KSPSetInitialGuessNonzero(m.ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
   if (!options.empty() && PetscOptionsInsertString(nullptr, options.c_str()) != 0)

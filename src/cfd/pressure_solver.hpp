@@ -16,7 +16,8 @@ struct SolveStats {
 };
 
 // Assembles the matrix once (AIJ, this rank's owned cells as its rows), with the constant null
-// space when `singular` (no side fixes the pressure); CG with GAMG by default, both
+// space when `singular` (no side fixes the pressure); CG with hypre's BoomerAMG by default
+// (GAMG where PETSc lacks hypre), both
 // overridable from the options database: `options` (a [cfd] petsc_options string) is inserted
 // before KSPSetFromOptions, then the command line's PETSc options again, so that the command
 // line wins, as PETSc users expect. The preconditioner is built once and reused, since the matrix

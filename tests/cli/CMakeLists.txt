@@ -5,6 +5,10 @@ if(TARGET pstac)
   file(GLOB bad_config_expects CONFIGURE_DEPENDS ${bad_config_dir}/*.expect)
   foreach(expect ${bad_config_expects})
     get_filename_component(name ${expect} NAME_WE)
+    # cfd_*: the CFD scenario exists only where PETSc was found.
+    if(name MATCHES "^cfd_" AND NOT TARGET pstac_cfd)
+      continue()
+    endif()
     set(test_name "cli/bad_config: ${name}")
     add_test(NAME "${test_name}"
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_config.sh $<TARGET_FILE:pstac>

@@ -80,3 +80,28 @@ TEST_CASE("the grid's ghost faces mirror walls and wrap periodic axes") {
   }
   REQUIRE(g.centre_gap(0, 0) == Approx(g.width(0, 0)).epsilon(1e-12)); // to the mirrored ghost
 }
+
+TEST_CASE("a core axis is uniform in its core and grows by at most the ratio outside") {
+  AxisSpec s = spec(20, Grading::Core, 1.1, Cluster::Both);
+  s.core_lo = 0.0;
+  s.core_hi = 0.5;
+  const auto f = face_coordinates(s, "test");
+  REQUIRE(f.front() == -1.0);
+  REQUIRE(f.back() == 2.0);
+  const double h = 0.025;
+  int core = 0;
+  for (std::size_t i = 0; i + 1 < f.size(); ++i) {
+    const double w = f[i + 1] - f[i];
+    if (f[i] >= -1e-12 && f[i + 1] <= 0.5 + 1e-12) {
+      REQUIRE(w == Approx(h).epsilon(1e-9));
+      ++core;
+    }
+    if (i + 2 < f.size()) {
+      const double next = f[i + 2] - f[i + 1];
+      REQUIRE(std::max(next / w, w / next) <= 1.1 + 1e-9);
+    }
+  }
+  REQUIRE(core == 20);
+  s.core_hi = 2.5;
+  REQUIRE_THROWS_AS(face_coordinates(s, "t"), InputError);
+}

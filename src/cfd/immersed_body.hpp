@@ -1,0 +1,40 @@
+// ImmersedBody: a rigid body seen by the fluid as Lagrangian markers on its surface.
+#pragma once
+
+#include "core/vec3.hpp"
+
+#include <string>
+#include <vector>
+
+namespace pstac::cfd {
+
+// Markers at rest positions relative to the body's reference point, each with the fluid
+// volume it forces (surface element times one cell width); the body moves rigidly.
+struct ImmersedBody {
+  std::string name;
+  std::vector<Vec3> offsets; // marker positions minus `centre`
+  std::vector<double> volume;
+  Vec3 centre, velocity, angular_velocity;
+  double rotation = 0.0; // about z, for 2D rotating bodies' outputs (rad)
+
+  std::size_t markers() const { return offsets.size(); }
+  Vec3 position(std::size_t l) const { return centre + offsets[l]; }
+  Vec3 marker_velocity(std::size_t l) const {
+    return velocity + cross(angular_velocity, offsets[l]);
+  }
+  // Rigid motion over dt: the centre moves, the offsets turn with the angular velocity.
+  void advance(double dt);
+};
+
+// A circular cylinder along z through `centre` (radius r) spanning `length` in z: rings of
+// markers about `spacing` apart around the circumference (one ring in 2D, where `length` is
+// the box thickness). Each marker forces arc x spacing_normal x its share of the length.
+ImmersedBody cylinder_body(const std::string& name, const Vec3& centre, double radius,
+                           double length, int rings, double spacing, double cell_width);
+
+// A sphere: markers about `spacing` apart (a Fibonacci lattice), each forcing its share of
+// the area times one cell width.
+ImmersedBody sphere_body(const std::string& name, const Vec3& centre, double radius, double spacing,
+                         double cell_width);
+
+} // namespace pstac::cfd
