@@ -1,14 +1,11 @@
 #include "cfd/boundary.hpp"
 
+#include "cfd/grid_loops.hpp"
 #include "core/error.hpp"
 
 namespace pstac::cfd {
 
 namespace {
-
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
 
 // Calls f(x) for every stored index of `s` whose coordinate along axis a is `along`.
 template <class F> void for_plane(const PatchArray& s, int a, int along, F&& f) {

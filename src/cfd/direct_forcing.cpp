@@ -1,6 +1,7 @@
 #include "cfd/direct_forcing.hpp"
 
 #include "cfd/delta_kernel.hpp"
+#include "cfd/grid_loops.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,14 +9,6 @@
 namespace pstac::cfd {
 
 namespace {
-
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
-
-double& comp_ref(Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
 
 // Index i with face(a, i) <= x < face(a, i + 1), continued past the domain by the ghost
 // faces (a marker may sit near a periodic side), clamped to the stored range.

@@ -1,5 +1,6 @@
 #include "cfd/flow_case.hpp"
 
+#include "cfd/grid_loops.hpp"
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
 
@@ -19,10 +20,6 @@ using config::Type;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* kAxis[3] = {"x", "y", "z"};
 const char* kSide[2] = {"lo", "hi"};
-
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
 
 } // namespace
 

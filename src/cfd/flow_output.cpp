@@ -1,5 +1,6 @@
 #include "cfd/flow_output.hpp"
 
+#include "cfd/grid_loops.hpp"
 #include "io/atomic_file.hpp"
 #include "io/h5_write.hpp"
 #include "parallel/gather.hpp"
@@ -13,10 +14,6 @@
 namespace pstac::cfd {
 
 namespace {
-
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
 
 // Index i with face(a, i) <= x < face(a, i + 1) over the domain's cells, or -1 outside.
 int cell_along(const FluidGrid& g, int a, double x) {

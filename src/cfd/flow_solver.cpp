@@ -1,5 +1,7 @@
 #include "cfd/flow_solver.hpp"
 
+#include "cfd/grid_loops.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,18 +9,6 @@
 namespace pstac::cfd {
 
 namespace {
-
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
-
-template <class F> void for_owned_cells(const FluidLayout& layout, int k, F&& fn) {
-  const Patch& p = layout.local_patch(k);
-  std::array<int, 3> x{};
-  for (x[2] = p.lo[2]; x[2] < p.lo[2] + p.n[2]; ++x[2])
-    for (x[1] = p.lo[1]; x[1] < p.lo[1] + p.n[1]; ++x[1])
-      for (x[0] = p.lo[0]; x[0] < p.lo[0] + p.n[0]; ++x[0]) fn(x);
-}
 
 // Velocity component a at the centre of cell x (mean of its two faces).
 double centre_velocity(const VelocityParts& u, int k, int a, std::array<int, 3> x) {

@@ -1,5 +1,6 @@
 #include "cfd/fluid_layout.hpp"
 
+#include "cfd/grid_loops.hpp"
 #include "core/error.hpp"
 #include "parallel/block_grid.hpp"
 #include "parallel/partition.hpp"
@@ -9,14 +10,7 @@
 
 namespace pstac::cfd {
 
-namespace {
-double& comp(Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
-} // namespace
+namespace {} // namespace
 
 FluidLayout::FluidLayout(const FluidGrid& grid, const std::array<std::vector<int>, 3>& cuts,
                          const std::vector<int>& owner, MPI_Comm comm)
@@ -115,7 +109,7 @@ PatchPlan plan_patches(const FluidGrid& grid, const parallel::BlockGrid& blocks,
         Vec3 x;
         for (int a = 0; a < 3; ++a) {
           const int i0 = plan.cuts[a][idx[a]], i1 = plan.cuts[a][idx[a] + 1];
-          comp(x, a) = 0.5 * (grid.face(a, i0) + grid.face(a, i1));
+          comp_ref(x, a) = 0.5 * (grid.face(a, i0) + grid.face(a, i1));
         }
         plan.owner.push_back(block_owner[blocks.block_of(x)]);
       }
@@ -127,7 +121,7 @@ PatchPlan standalone_patches(const FluidGrid& grid, int nranks, int min_cells) {
   // are at least min_cells cells along every axis, whatever the grading and aspect ratio.
   dem::Domain index_box;
   for (int a = 0; a < 3; ++a) {
-    comp(index_box.hi, a) = grid.cells(a);
+    comp_ref(index_box.hi, a) = grid.cells(a);
     index_box.periodic[a] = grid.periodic(a);
   }
   parallel::BlockGrid blocks;

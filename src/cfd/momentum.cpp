@@ -1,19 +1,12 @@
 #include "cfd/momentum.hpp"
 
+#include "cfd/grid_loops.hpp"
+
 #include <cmath>
 
 namespace pstac::cfd {
 
 namespace {
-
-double comp(const Vec3& v, int a) {
-  return a == 0 ? v.x : (a == 1 ? v.y : v.z);
-}
-
-std::array<int, 3> shifted(std::array<int, 3> x, int a, int by) {
-  x[a] += by;
-  return x;
-}
 
 // Value carried through a face by transport velocity `vt`: central (weights wl, wr of the
 // two sides) blended with the upwind side.

@@ -1,24 +1,13 @@
 #include "cfd/pressure_poisson.hpp"
 
+#include "cfd/grid_loops.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace pstac::cfd {
 
 namespace {
-
-std::array<int, 3> shifted(std::array<int, 3> x, int a, int by) {
-  x[a] += by;
-  return x;
-}
-
-template <class F> void for_owned_cells(const FluidLayout& layout, int k, F&& fn) {
-  const Patch& p = layout.local_patch(k);
-  std::array<int, 3> x{};
-  for (x[2] = p.lo[2]; x[2] < p.lo[2] + p.n[2]; ++x[2])
-    for (x[1] = p.lo[1]; x[1] < p.lo[1] + p.n[1]; ++x[1])
-      for (x[0] = p.lo[0]; x[0] < p.lo[0] + p.n[0]; ++x[0]) fn(x);
-}
 
 double face_area(const FluidGrid& g, const std::array<int, 3>& x, int a) {
   double area = 1.0;
