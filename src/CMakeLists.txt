@@ -57,6 +57,6 @@ pstac_add_module(pstac_studies ${CMAKE_CURRENT_SOURCE_DIR}/studies DEPS pstac_sc
 # The CFD solver (staggered grid, projection, PETSc pressure solve) and its scenario; the
 # application registers the scenario (cfd::register_cfd) where PETSc was found.
 if(PSTAC_HAVE_PETSC)
-  pstac_add_module(pstac_cfd ${CMAKE_CURRENT_SOURCE_DIR}/cfd DEPS pstac_scenarios
+  pstac_add_module(pstac_cfd ${CMAKE_CURRENT_SOURCE_DIR}/cfd DEPS pstac_scenarios pstac_mesh
     PkgConfig::PETSC)
 endif()

@@ -196,6 +196,9 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     std::printf("pstac: warning: cell widths change by %.0f %% within two cells of an immersed "
                 "body; the delta kernel assumes a uniform grid there\n",
                 100.0 * flow.body_width_variation());
+  if (talk)
+    for (const ImmersedBody& b : flow.bodies())
+      std::printf("pstac: immersed body %s: %zu markers\n", b.name.c_str(), b.markers());
   if (dir.is_root()) write_run_records(cfg, ctx, dir);
   if (talk)
     std::printf("pstac: cfd %dD, %d x %d x %d cells in %d patches on %d ranks; pressure solve %s; "

@@ -146,6 +146,14 @@ std::vector<BodyLoad> DirectForcing::apply(const std::vector<ImmersedBody>& bodi
       const Patch& p = layout_.local_patch(static_cast<int>(kk));
       for (std::size_t l = 0; l < n; ++l) {
         if (found[l] == 0.0) continue;
+        // The kernel reaches two cells from the marker's cell: skip patches beyond that
+        // (periodic images aside, which the wrap below handles).
+        bool near = true;
+        for (int a = 0; a < 3; ++a)
+          if (!g.periodic(a) &&
+              (ms[l].cell[a] + 3 < p.lo[a] || ms[l].cell[a] - 3 >= p.lo[a] + p.n[a]))
+            near = false;
+        if (!near) continue;
         double hvol = 1.0;
         for (int a = 0; a < 3; ++a)
           hvol *= g.width(a, std::clamp(ms[l].cell[a], -g.ghost(a), g.cells(a) + g.ghost(a) - 1));

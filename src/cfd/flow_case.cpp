@@ -3,6 +3,7 @@
 #include "cfd/grid_loops.hpp"
 #include "core/config/schema_keys.hpp"
 #include "core/error.hpp"
+#include "mesh/stl_io.hpp"
 
 #include <limits>
 
@@ -121,10 +122,14 @@ void add_flow_schema(config::Schema& s) {
   body.help = "An immersed rigid body [body.NAME]: direct forcing through markers on its surface; "
               "its force and torque go to the time series.";
   body.keys = {
-      choice("shape", {"cylinder", "sphere"}, "cylinder",
-             "cylinder (axis along z, through the whole box) or sphere."),
-      required(key("centre", Type::Vec3, Dim::Length, "", "Centre (on the axis for a cylinder).")),
-      required(real_key("radius", Dim::Length, "", "Radius.", 0.0, kInf)),
+      choice("shape", {"cylinder", "sphere", "mesh"}, "cylinder",
+             "cylinder (axis along z, through the whole box), sphere, or mesh (an STL surface; "
+             "in 2D it must span the box's thickness)."),
+      required(key("centre", Type::Vec3, Dim::Length, "",
+                   "Centre (on the axis for a cylinder; a mesh's reference point for its motion "
+                   "and torque).")),
+      real_key("radius", Dim::Length, "0", "Radius (cylinder, sphere).", 0.0, kInf),
+      key("mesh", Type::Path, Dim::None, "", "mesh: the STL file (its coordinates as they are)."),
       key("velocity", Type::Vec3, Dim::Velocity, "(0, 0, 0)", "Translation velocity."),
       key("angular_velocity", Type::Vec3, Dim::AngularVelocity, "(0, 0, 0)",
           "Rotation about its centre."),
@@ -239,7 +244,13 @@ FlowCase read_flow_case(const config::Config& cfg) {
     b.shape = cfg.string(sec, "shape");
     b.centre = cfg.vec3(sec, "centre");
     b.radius = cfg.real(sec, "radius");
-    if (!(b.radius > 0.0)) throw InputError(cfg.where(sec, "radius") + ": must be > 0");
+    if (b.shape == "mesh") {
+      if (!cfg.has(sec, "mesh") || cfg.string(sec, "mesh").empty())
+        throw InputError(cfg.where(sec, "shape") + ": shape = mesh needs mesh = FILE.stl");
+      b.mesh = cfg.string(sec, "mesh");
+    } else if (!(b.radius > 0.0)) {
+      throw InputError(cfg.where(sec, "radius") + ": must be > 0");
+    }
     b.velocity = cfg.vec3(sec, "velocity");
     b.angular_velocity = cfg.vec3(sec, "angular_velocity");
     b.spacing = cfg.real(sec, "marker_spacing");
@@ -271,6 +282,22 @@ std::vector<ImmersedBody> make_bodies(const FlowCase& fc, const FluidGrid& grid)
       h = std::max(h, grid.width(a, i));
     }
     const double length = grid.hi(2) - grid.lo(2);
+    if (b.shape == "mesh") {
+      // Markers where the surface is (a mesh is not retracted: it has no centre to shrink to).
+      const mesh::StlReadResult stl = mesh::read_stl(b.mesh);
+      // In 2D the outline of the mesh in the middle of the box's thickness.
+      const auto& tris = stl.mesh.triangles();
+      const std::vector<std::array<int, 3>> all(tris.begin(), tris.end());
+      ImmersedBody body =
+          grid.dims() == 2
+              ? section_body(b.name, stl.mesh.vertices(), all, 0.5 * (grid.lo(2) + grid.hi(2)),
+                             b.centre, b.spacing * h, h, grid.hi(2) - grid.lo(2))
+              : surface_body(b.name, stl.mesh.vertices(), all, b.centre, b.spacing * h, h);
+      body.velocity = b.velocity;
+      body.angular_velocity = b.angular_velocity;
+      out.push_back(std::move(body));
+      continue;
+    }
     const double r = b.radius - b.retraction * h;
     if (!(r > 0.5 * h))
       throw InputError("[body." + b.name +

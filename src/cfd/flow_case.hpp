@@ -16,7 +16,8 @@ namespace pstac::cfd {
 // An immersed rigid body [body.NAME] (see immersed_body.hpp).
 struct BodySpec {
   std::string name;
-  std::string shape; // cylinder (along z) or sphere
+  std::string shape; // cylinder (along z), sphere or mesh
+  std::string mesh;  // mesh: the STL file
   Vec3 centre, velocity, angular_velocity;
   double radius = 0.0;
   double spacing = 1.0;    // marker spacing in cell widths

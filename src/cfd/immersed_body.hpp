@@ -3,6 +3,7 @@
 
 #include "core/vec3.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -36,5 +37,20 @@ ImmersedBody cylinder_body(const std::string& name, const Vec3& centre, double r
 // the area times one cell width.
 ImmersedBody sphere_body(const std::string& name, const Vec3& centre, double radius, double spacing,
                          double cell_width);
+
+// A triangulated surface (an STL's triangles, vertex positions absolute): each triangle halved
+// across its longest edge until no edge is longer than `spacing`, one marker at each piece's
+// centroid forcing its area times one cell width. `centre` is the
+// reference point of the body's motion and torque.
+ImmersedBody surface_body(const std::string& name, const std::vector<Vec3>& vertices,
+                          const std::vector<std::array<int, 3>>& triangles, const Vec3& centre,
+                          double spacing, double cell_width);
+
+// The 2D counterpart: the surface cut by the plane z = `z` (the outline of an extruded STL),
+// each piece of the outline split into steps of at most `spacing`, one marker at each step's
+// middle forcing its length times `thickness` (the box's) times one cell width.
+ImmersedBody section_body(const std::string& name, const std::vector<Vec3>& vertices,
+                          const std::vector<std::array<int, 3>>& triangles, double z,
+                          const Vec3& centre, double spacing, double cell_width, double thickness);
 
 } // namespace pstac::cfd
