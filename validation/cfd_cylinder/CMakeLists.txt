@@ -7,6 +7,8 @@
 # 5 % on c_D at D/16 and 3 % at D/32; the pressure difference, extrapolated through the smeared
 # surface, 10 % and 5 %; the lift of the DFG case, 0.2 % of the drag, 50 % and 30 %; L/D 10 % and
 # 6 %; St 5 % (the shedding frequency depends weakly on the resolution).
+# Alone (RUN_SERIAL), as the other 2-rank validations: two side by side on 2 cores run each
+# about 2.5 times slower.
 if(TARGET pstac AND TARGET pstac_cfd)
   set(run ${CMAKE_CURRENT_SOURCE_DIR}/run_cylinder.sh)
   # name | config | checker arguments | label | timeout | pstac overrides
@@ -34,6 +36,6 @@ if(TARGET pstac AND TARGET pstac_cfd)
                      ${CMAKE_CURRENT_BINARY_DIR}/${name} ${config} ${check} -- ${sets})
     set_tests_properties(validation/${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
                          ENVIRONMENT "${PSTAC_TEST_ENV};PSTAC_MPIEXEC=${MPIEXEC_EXECUTABLE}"
-                         FAIL_REGULAR_EXPRESSION "FAIL ")
+                         FAIL_REGULAR_EXPRESSION "FAIL " RUN_SERIAL TRUE)
   endforeach()
 endif()
