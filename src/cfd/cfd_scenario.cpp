@@ -185,12 +185,27 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   int nranks = 1;
   MPI_Comm_size(ctx.comm, &nranks);
   const FluidGrid grid(fc.axes, fc.dims, fc.periodic, 2, cfg.source_file() + ": [grid]");
+  long patches = 1;
+  for (int a = 0; a < grid.dims(); ++a) patches *= std::max(1, grid.cells(a) / fc.patch_cells);
+  if (patches < nranks)
+    throw CollectiveInputError(
+        cfg.where("grid", "patch_cells") + ": the grid makes " + std::to_string(patches) +
+        " patches of at least " + std::to_string(fc.patch_cells) + " cells for " +
+        std::to_string(nranks) + " ranks; lower patch_cells, refine the grid or use fewer ranks");
   const PatchPlan plan = standalone_patches(grid, nranks, fc.patch_cells);
   const FluidLayout layout(grid, plan.cuts, plan.owner, ctx.comm);
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
   const bool talk = dir.is_root() && !ctx.quiet && !ctx.nested;
   const auto wall0 = std::chrono::steady_clock::now();
-  FlowSolver flow(layout, fc.bc, fc.settings);
+  // The only input error the solver's set-up raises is PETSc's rejection of its options.
+  const std::unique_ptr<FlowSolver> solver = [&] {
+    try {
+      return std::make_unique<FlowSolver>(layout, fc.bc, fc.settings);
+    } catch (const CollectiveInputError& e) {
+      throw CollectiveInputError(cfg.where("cfd", "petsc_options") + ": " + e.what());
+    }
+  }();
+  FlowSolver& flow = *solver;
   flow.set_bodies(make_bodies(fc, grid));
   if (!fc.bodies.empty() && flow.body_width_variation() > 0.05 && talk)
     std::printf("pstac: warning: cell widths change by %.0f %% within two cells of an immersed "
@@ -199,6 +214,12 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
   if (talk)
     for (const ImmersedBody& b : flow.bodies())
       std::printf("pstac: immersed body %s: %zu markers\n", b.name.c_str(), b.markers());
+  if (fc.fixed_dt > 0.0 && fc.fixed_dt > flow.stable_dt() / fc.settings.safety)
+    throw CollectiveInputError(cfg.where("cfd", "dt") + ": " + std::to_string(fc.fixed_dt) +
+                               " s is above the explicit scheme's stable limit " +
+                               std::to_string(flow.stable_dt() / fc.settings.safety) +
+                               " s at the start (advective CFL number or viscous limit); use "
+                               "dt = 0 for the stable step");
   if (dir.is_root()) write_run_records(cfg, ctx, dir);
   if (talk)
     std::printf("pstac: cfd %dD, %d x %d x %d cells in %d patches on %d ranks; pressure solve %s; "

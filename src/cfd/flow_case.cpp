@@ -176,6 +176,9 @@ FlowCase read_flow_case(const config::Config& cfg) {
     const bool flat = fc.dims == 2 && a == 2;
     if (!flat && s.cells < 2)
       throw InputError(cfg.where("grid", "cells_" + x) + ": at least 2 cells (the ghost layers)");
+    // A grading that collapses or inverts cells, named by the key that sets its strength.
+    if (!flat && s.grading != Grading::Core)
+      (void)face_coordinates(s, cfg.where("grid", "stretch_" + x));
     if (!flat && s.grading == Grading::Core) {
       if (!(s.core_lo >= s.lo && s.core_hi <= s.hi && s.core_hi > s.core_lo))
         throw InputError(cfg.where("grid", "core_hi_" + x) + ": the uniform core [" +

@@ -72,7 +72,10 @@ PressureSolver::PressureSolver(MPI_Comm comm, std::int64_t local_rows, std::int6
   const std::string& cli = petsc_cli_options();
   if (!cli.empty() && PetscOptionsInsertString(nullptr, cli.c_str()) != 0)
     throw InputError("the PETSc options on the command line are not valid: " + cli);
-  check(KSPSetFromOptions(m.ksp), "KSPSetFromOptions");
+  if (KSPSetFromOptions(m.ksp) != 0)
+    throw CollectiveInputError(
+        "PETSc rejected the pressure solver's options ([cfd] petsc_options '" + options +
+        "', command line '" + cli + "'; PETSc's message is above)");
   check(KSPSetReusePreconditioner(m.ksp, PETSC_TRUE), "KSPSetReusePreconditioner");
   check(KSPSetUp(m.ksp), "KSPSetUp");
 }
