@@ -43,6 +43,7 @@ FlowSolver::FlowSolver(const FluidLayout& layout, const Boundaries& bc,
                                        pressure_matrix(layout, bc_, number), !bc_.any_outflow(dims),
                                        settings.rtol, settings.petsc_options);
   fill_velocity_ghosts(u_);
+  limits_ = limits();
 }
 
 void FlowSolver::fill_velocity_ghosts(VelocityParts& u) const {
@@ -84,7 +85,7 @@ FlowSolver::Limits FlowSolver::limits() const {
 }
 
 double FlowSolver::stable_dt() const {
-  const Limits l = limits();
+  const Limits& l = limits_;
   switch (settings_.scheme) {
   case FlowSettings::Scheme::Euler:
     return settings_.safety * l.euler;
@@ -101,7 +102,7 @@ StepStats FlowSolver::step(double dt) {
   StepStats st;
   bool ab2 = settings_.scheme == FlowSettings::Scheme::AB2;
   if (settings_.scheme == FlowSettings::Scheme::Auto)
-    ab2 = dt > settings_.safety * limits().euler * (1.0 + 1e-12);
+    ab2 = dt > settings_.safety * limits_.euler * (1.0 + 1e-12);
   // The rate is kept every step, so that AB2 may follow an Euler step.
   tentative_velocity(layout_, bc_, settings_.momentum, dt, u_, f_, &rate_, ab2 ? prev_dt_ : 0.0);
   prev_dt_ = dt;
@@ -115,20 +116,12 @@ StepStats FlowSolver::step(double dt) {
                     [&](const std::array<int, 3>& x) { p_[kk].at(x) = p_owned_[i++]; });
   centre_halo_->exchange(p_);
   apply_pressure_bc(layout_, bc_, p_);
-  // Keep u(n) in f's place to measure the change (f is not needed after the correction).
-  VelocityParts old = u_;
-  correct_velocity(layout_, bc_, f_, p_, dt, u_);
+  double change = correct_velocity(layout_, bc_, f_, p_, dt, u_);
   fill_velocity_ghosts(u_);
-  double change = 0.0;
-  for (int c = 0; c < dims; ++c)
-    for (std::size_t kk = 0; kk < u_[c].size(); ++kk) {
-      const auto& a = u_[c][kk].values();
-      const auto& b = old[c][kk].values();
-      for (std::size_t q = 0; q < a.size(); ++q) change = std::max(change, std::fabs(a[q] - b[q]));
-    }
   MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, layout_.comm());
   st.change = change;
   st.divergence = max_divergence(layout_, u_);
+  limits_ = limits(); // of the new velocity: the next step's stable_dt() and scheme choice
   for (ImmersedBody& b : bodies_) b.advance(dt);
   time_ += dt;
   ++steps_;

@@ -25,7 +25,7 @@ struct FlowSettings {
 
 struct StepStats {
   SolveStats solve;
-  double change = 0.0;     // max |u(n+1) - u(n)| over the owned faces, all ranks
+  double change = 0.0;     // max |u(n+1) - u(n)| over the faces the correction sets, all ranks
   double divergence = 0.0; // after the correction (see max_divergence)
 };
 
@@ -80,6 +80,7 @@ private:
     double euler, ab2;
   };
   Limits limits() const; // stable steps of both schemes, without the safety factor
+  Limits limits_{};      // of the current velocity (computed once per step)
   std::vector<PatchArray> p_;
   std::vector<double> p_owned_;
   std::unique_ptr<PressureSolver> solver_;

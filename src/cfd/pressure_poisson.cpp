@@ -76,9 +76,10 @@ std::vector<double> pressure_rhs(const FluidLayout& layout, const VelocityParts&
   return b;
 }
 
-void correct_velocity(const FluidLayout& layout, const Boundaries& bc, const VelocityParts& f,
-                      const std::vector<PatchArray>& p, double dt, VelocityParts& u) {
+double correct_velocity(const FluidLayout& layout, const Boundaries& bc, const VelocityParts& f,
+                        const std::vector<PatchArray>& p, double dt, VelocityParts& u) {
   const FluidGrid& g = layout.grid();
+  double change = 0.0;
   for (std::size_t kk = 0; kk < layout.local().size(); ++kk) {
     const int k = static_cast<int>(kk);
     const Patch& pa = layout.local_patch(k);
@@ -94,11 +95,15 @@ void correct_velocity(const FluidLayout& layout, const Boundaries& bc, const Vel
       std::array<int, 3> x{};
       for (x[2] = lo[2]; x[2] < hi[2]; ++x[2])
         for (x[1] = lo[1]; x[1] < hi[1]; ++x[1])
-          for (x[0] = lo[0]; x[0] < hi[0]; ++x[0])
-            uc.at(x) =
+          for (x[0] = lo[0]; x[0] < hi[0]; ++x[0]) {
+            const double next =
                 fc.at(x) - dt * (p[k].at(x) - p[k].at(shifted(x, c, -1))) / g.centre_gap(c, x[c]);
+            change = std::max(change, std::fabs(next - uc.at(x)));
+            uc.at(x) = next;
+          }
     }
   }
+  return change;
 }
 
 double max_divergence(const FluidLayout& layout, const VelocityParts& u) {

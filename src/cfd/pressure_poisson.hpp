@@ -28,9 +28,10 @@ std::vector<PatchArray> cell_numbers(const FluidLayout& layout, const FluidHalo&
 std::vector<double> pressure_rhs(const FluidLayout& layout, const VelocityParts& f, double dt);
 
 // u = F - dt grad p on the owned faces that are not fixed by a boundary condition (p's ghosts
-// filled, boundary ghosts included).
-void correct_velocity(const FluidLayout& layout, const Boundaries& bc, const VelocityParts& f,
-                      const std::vector<PatchArray>& p, double dt, VelocityParts& u);
+// filled, boundary ghosts included). Returns this rank's largest |u(new) - u(old)| over those
+// faces (the faces a boundary condition fixes do not change).
+double correct_velocity(const FluidLayout& layout, const Boundaries& bc, const VelocityParts& f,
+                        const std::vector<PatchArray>& p, double dt, VelocityParts& u);
 
 // Largest |div u| * cell volume / cell face area (a velocity) over the owned cells, all ranks.
 double max_divergence(const FluidLayout& layout, const VelocityParts& u);
