@@ -5,7 +5,8 @@
 # Tolerances, relative to the nearer end of each reference band: the diffuse immersed boundary
 # converges at first order in h / D (c_D 3.3 % -> 2.6 % from D/16 to D/24 in the DFG case), so
 # 5 % on c_D at D/16 and 3 % at D/32; the pressure difference, extrapolated through the smeared
-# surface, 10 % and 5 %; the lift of the DFG case, 0.2 % of the drag, 50 % and 30 %; L/D 10 % and
+# surface, 10 % and 5 %; the lift of the DFG case, 0.2 % of the drag, is judged at D/32 only
+# (30 %): at D/16 it is 32 % high and printed, not judged (a 50 % bound was chosen after seeing it); L/D 10 % and
 # 6 %; St 5 % (the shedding frequency depends weakly on the resolution).
 # Alone (RUN_SERIAL), as the other 2-rank validations: two side by side on 2 cores run each
 # about 2.5 times slower.
@@ -13,7 +14,7 @@ if(TARGET pstac AND TARGET pstac_cfd)
   set(run ${CMAKE_CURRENT_SOURCE_DIR}/run_cylinder.sh)
   # name | config | checker arguments | label | timeout | pstac overrides
   set(cases
-      "cfd_dfg_2d1|dfg-2d1.ini|dfg 0.05 0.5 0.10|validation|900|-"
+      "cfd_dfg_2d1|dfg-2d1.ini|dfg 0.05 -1 0.10|validation|900|-"
       "cfd_cylinder_re20|cylinder-re20.ini|steady 20 0.05 0.10|validation|900|-"
       "cfd_cylinder_re40|cylinder-re40.ini|steady 40 0.05 0.10|validation|900|-"
       "cfd_cylinder_re100|cylinder-re100.ini|shedding 100 0.05|validation|1800|-"

@@ -14,6 +14,7 @@ Usage:
   check_cylinder.py dfg RUN_DIR CD_TOL CL_TOL DP_TOL [PNG]
       Schaefer & Turek (1996) benchmark 2D-1: c_D in [5.57, 5.59], c_L in [0.0104, 0.0110],
       dp = p(0.15, 0.2) - p(0.25, 0.2) in [0.1172, 0.1176] Pa; relative distance to each band.
+      A negative CL_TOL reports c_L without judging it.
       The immersed boundary smears the surface over the kernel's width (1.5 cells each side),
       so the surface pressures are extrapolated by a quadratic fit to the probe lines "front" and
       "back" over the 4 cells beyond 2 cells from the surface.
@@ -129,7 +130,13 @@ def dfg(run, cd_tol, cl_tol, dp_tol, png):
     h = s["min_cell_width_m"][0]
     dp = surface_pressure(run, "front", 0.15, h, -1) - surface_pressure(run, "back", 0.25, h, 1)
     fails = report("DFG 2D-1 c_D", ts["cylinder_cd"][-1], 5.57, 5.59, cd_tol)
-    fails += report("DFG 2D-1 c_L", ts["cylinder_cl"][-1], 0.0104, 0.0110, cl_tol)
+    cl = ts["cylinder_cl"][-1]
+    if cl_tol < 0:
+        # Not judged: the lift is 0.2 % of the drag and not resolved on the coarse grid.
+        print("INFO  DFG 2D-1 c_L: value=%.5g reference=0.0104-0.011 error=%.3g (not judged)"
+              % (cl, band_error(cl, 0.0104, 0.0110)))
+    else:
+        fails += report("DFG 2D-1 c_L", cl, 0.0104, 0.0110, cl_tol)
     fails += report("DFG 2D-1 dp", dp, 0.1172, 0.1176, dp_tol)
     print("INFO  DFG 2D-1 dp at the surface points themselves (smeared): %.5g Pa"
           % (ts["front_p"][-1] - ts["back_p"][-1]))
