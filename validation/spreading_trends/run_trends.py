@@ -22,7 +22,8 @@ The psd check is costly on a CPU (the PSD's time step is 10 times shorter and it
 as many particles: about 50 min per run on one core); run it with --backend cuda on a GPU.
 
 Usage: run_trends.py PSTAC SOURCE_DIR WORK_DIR [--checks heap,roughness,psd] [--seeds N]
-                     [--backend cpu|cuda] [--ranks N] [MPIEXEC...]
+                     [--backend cpu|cuda] [--ranks N] [--mono-backend cpu --mono-ranks N]
+                     [MPIEXEC...]
 """
 import argparse
 import csv
@@ -33,21 +34,27 @@ import re
 import subprocess
 import sys
 
-def base_config(src, name, work, backend):
-    """config/farm/NAME with its include made absolute and the backend set, in WORK."""
+def base_config(src, name, work, backend, as_name=None):
+    """config/farm/NAME with its include made absolute and the backend set, in WORK (as
+    AS_NAME if given)."""
     where = os.path.join(src, "config", "farm")
     text = open(os.path.join(where, name)).read()
     text = re.sub(r"^include = (.*)$",
                   lambda m: "include = " + os.path.normpath(os.path.join(where, m.group(1))),
                   text, flags=re.M)
     text = text.replace("[simulation]\n", f"[simulation]\nbackend = {backend}\n", 1)
-    path = os.path.join(work, name)
+    path = os.path.join(work, as_name or name)
     open(path, "w").write(text)
     return path
 
 
-def farm(args, name, base, factors):
+def farm(args, name, base, factors, ranks=None):
     """Runs one farm; returns its ok rows as dicts of floats keyed by bare column names."""
+    return farm_rows(name, start_farm(args, name, base, factors, ranks))
+
+
+def start_farm(args, name, base, factors, ranks=None):
+    """Starts one farm (RANKS runs at a time, args.ranks unless given); see farm_rows."""
     d = os.path.join(args.work, name)
     ini = os.path.join(args.work, name + ".ini")
     lines = ["[run]", "scenario = farm", "", "[farm]", f"base = {base}", "ranks_per_run = 1", "",
@@ -56,10 +63,18 @@ def farm(args, name, base, factors):
         lines += [f"[factor.{fname}]", f"key = {key}", "levels = " + ", ".join(levels), ""]
     lines += ["[output]", f"dir = {d}", ""]
     open(ini, "w").write("\n".join(lines))
-    cmd = args.mpiexec + ["-n", str(args.ranks), args.pstac, ini]
+    cmd = args.mpiexec + ["-n", str(ranks or args.ranks), args.pstac, ini]
     print("run:", " ".join(cmd), flush=True)
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    print("\n".join(r.stdout.splitlines()[-3:]), flush=True)
+    log = open(os.path.join(args.work, name + ".log"), "w")
+    return d, subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, text=True), log
+
+
+def farm_rows(name, started):
+    """Waits for a farm from start_farm; returns its ok rows (see farm)."""
+    d, proc, log = started
+    proc.wait()
+    log.close()
+    print(f"{name}: " + "\n".join(open(log.name).read().splitlines()[-3:]), flush=True)
     rows = []
     with open(os.path.join(d, "results.csv")) as f:
         for row in csv.DictReader(f):
@@ -117,6 +132,10 @@ def main():
     p.add_argument("--seeds", type=int, default=3)
     p.add_argument("--backend", default="cpu")
     p.add_argument("--ranks", type=int, default=2)
+    p.add_argument("--mono-backend", default="",
+                   help="psd check: run the monodisperse farm on this backend, beside the PSD's")
+    p.add_argument("--mono-ranks", type=int, default=0,
+                   help="runs at a time of that monodisperse farm (default --ranks)")
     p.add_argument("mpiexec", nargs="*", default=[])
     # The MPI launcher's own options (--oversubscribe) are not this script's: keep them.
     args, extra = p.parse_known_args()
@@ -151,8 +170,17 @@ def main():
         psd = base_config(args.src, "spreading-strip-psd.ini", args.work, args.backend)
         f = {"omega": ("spreading.omega", ["0", "20"]), "seed": ("simulation.seed", seeds),
              "sq": ("spreading.sq", ["79um"])}
-        rows_m = farm(args, "psd-mono", mono, f)
-        rows_p = farm(args, "psd-psd", psd, f)
+        # The monodisperse farm is ten times cheaper: with --mono-backend it runs on that
+        # backend (the CPU cores of a GPU machine) beside the PSD farm.
+        if args.mono_backend and args.mono_backend != args.backend:
+            mono_b = base_config(args.src, "spreading-strip.ini", args.work, args.mono_backend,
+                                 "spreading-strip-" + args.mono_backend + ".ini")
+            started_m = start_farm(args, "psd-mono", mono_b, f, args.mono_ranks)
+            rows_p = farm(args, "psd-psd", psd, f)
+            rows_m = farm_rows("psd-mono", started_m)
+        else:
+            rows_m = farm(args, "psd-mono", mono, f)
+            rows_p = farm(args, "psd-psd", psd, f)
         Mm = {w: stats(rows_m, "layer_mass", omega=w) for w in (0.0, 20.0)}
         Mp = {w: stats(rows_p, "layer_mass", omega=w) for w in (0.0, 20.0)}
         Rm = {w: stats(rows_m, "layer_roughness", omega=w) for w in (0.0, 20.0)}
