@@ -51,24 +51,6 @@ const config::Schema& cfd_schema() {
   return schema;
 }
 
-struct FieldWriter {
-  const FlowSolver& flow;
-  const io::RunDirectory& dir;
-  double density;
-  std::vector<std::string> names;
-  std::vector<double> times;
-  void write() {
-    char name[64];
-    std::snprintf(name, sizeof name, "fluid_%06zu.h5", names.size());
-    write_fields_h5(flow, density, dir.snapshots_dir() / name);
-    names.push_back(std::string("snapshots/") + name);
-    times.push_back(flow.time());
-    if (dir.is_root())
-      io::write_text_atomic(dir.root() / "fluid.xdmf",
-                            fields_xdmf(flow.layout().grid(), names, times));
-  }
-};
-
 // How a run went: for the summary and the closing line.
 struct RunTally {
   long total_its = 0;
@@ -100,7 +82,7 @@ void write_run_records(const config::Config& cfg, const scenarios::RunContext& c
 }
 
 // The time loop: steps until end_time, a steady state or max_steps; rows every 10 steps.
-RunTally run_steps(const FlowCase& fc, FlowSolver& flow, FlowRecord& record, FieldWriter& fields,
+RunTally run_steps(const FlowCase& fc, FlowSolver& flow, FlowRecord& record, FieldSeries& fields,
                    bool talk) {
   RunTally t;
   Progress progress(talk, fc.end_time, fc.progress_interval);
@@ -227,7 +209,7 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                 grid.dims(), grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(),
                 nranks, flow.solver_method().c_str(), fc.settings.momentum.nu);
   FlowRecord record(fc, flow, dir);
-  FieldWriter fields{flow, dir, fc.density, {}, {}};
+  FieldSeries fields{flow, dir, fc.density, {}, {}};
   RunTally t = run_steps(fc, flow, record, fields, talk);
   if (fields.times.empty() || fields.times.back() != flow.time()) fields.write();
   for (const ProbeLine& line : fc.lines)

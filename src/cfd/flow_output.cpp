@@ -1,5 +1,6 @@
 #include "cfd/flow_output.hpp"
 
+#include "cfd/field_interpolation.hpp"
 #include "cfd/grid_loops.hpp"
 #include "io/atomic_file.hpp"
 #include "io/h5_write.hpp"
@@ -12,53 +13,6 @@
 #include <sstream>
 
 namespace pstac::cfd {
-
-namespace {
-
-// Index i with face(a, i) <= x < face(a, i + 1) over the domain's cells, or -1 outside.
-int cell_along(const FluidGrid& g, int a, double x) {
-  if (x < g.lo(a) || x > g.hi(a)) return -1;
-  int lo = 0, hi = g.cells(a);
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    (g.face(a, mid) <= x ? lo : hi) = mid;
-  }
-  return lo;
-}
-
-// Linear interpolation of a field at `loc` on local patch k, around cell `cell`, at x.
-double interpolate(const FluidGrid& g, const PatchArray& f, Loc loc, const std::array<int, 3>& cell,
-                   const Vec3& x) {
-  std::array<int, 3> i0{};
-  std::array<double, 3> t{};
-  for (int a = 0; a < 3; ++a) {
-    const double xa = comp(x, a);
-    if (g.dims() == 2 && a == 2) {
-      i0[a] = 0;
-      t[a] = 0.0;
-      continue;
-    }
-    if (face_axis(loc) == a) {
-      i0[a] = cell[a];
-      t[a] = (xa - g.face(a, i0[a])) / g.width(a, i0[a]);
-    } else {
-      i0[a] = xa >= g.centre(a, cell[a]) ? cell[a] : cell[a] - 1;
-      t[a] = (xa - g.centre(a, i0[a])) / g.centre_gap(a, i0[a] + 1);
-    }
-  }
-  double v = 0.0;
-  const int kz = g.dims() == 2 ? 1 : 2;
-  for (int dz = 0; dz < kz; ++dz)
-    for (int dy = 0; dy < 2; ++dy)
-      for (int dx = 0; dx < 2; ++dx) {
-        const double w = (dx ? t[0] : 1.0 - t[0]) * (dy ? t[1] : 1.0 - t[1]) *
-                         (kz == 1 ? 1.0 : (dz ? t[2] : 1.0 - t[2]));
-        v += w * f(i0[0] + dx, i0[1] + dy, i0[2] + dz);
-      }
-  return v;
-}
-
-} // namespace
 
 std::vector<std::array<double, 4>> sample_points(const FlowSolver& flow,
                                                  const std::vector<Vec3>& points) {
@@ -204,6 +158,17 @@ std::string fields_xdmf(const FluidGrid& g, const std::vector<std::string>& h5_n
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   return x.str();
+}
+
+void FieldSeries::write() {
+  char name[64];
+  std::snprintf(name, sizeof name, "fluid_%06zu.h5", names.size());
+  write_fields_h5(flow, density, dir.snapshots_dir() / name);
+  names.push_back(std::string("snapshots/") + name);
+  times.push_back(flow.time());
+  if (dir.is_root())
+    io::write_text_atomic(dir.root() / "fluid.xdmf",
+                          fields_xdmf(flow.layout().grid(), names, times));
 }
 
 } // namespace pstac::cfd

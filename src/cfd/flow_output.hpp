@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cfd/flow_solver.hpp"
+#include "io/run_directory.hpp"
 
 #include <filesystem>
 #include <string>
@@ -33,5 +34,16 @@ void write_fields_h5(const FlowSolver& flow, double density, const std::filesyst
 // `h5_names` relative to the .xdmf file.
 std::string fields_xdmf(const FluidGrid& grid, const std::vector<std::string>& h5_names,
                         const std::vector<double>& times);
+
+// The field snapshots of a run: snapshots/fluid_NNNNNN.h5 and fluid.xdmf (rewritten by rank 0
+// after each) listing them with their times. write() is collective.
+struct FieldSeries {
+  const FlowSolver& flow;
+  const io::RunDirectory& dir;
+  double density;
+  std::vector<std::string> names;
+  std::vector<double> times;
+  void write();
+};
 
 } // namespace pstac::cfd

@@ -52,6 +52,15 @@ void FlowSolver::fill_velocity_ghosts(VelocityParts& u) const {
   apply_velocity_bc(layout_, bc_, u);
 }
 
+VelocityParts& FlowSolver::body_force() {
+  if (body_[0].empty()) {
+    for (int c = 0; c < layout_.grid().dims(); ++c)
+      for (std::size_t k = 0; k < layout_.local().size(); ++k)
+        body_[c].push_back(layout_.make_array(static_cast<int>(k), static_cast<Loc>(c)));
+  }
+  return body_;
+}
+
 void FlowSolver::set_bodies(std::vector<ImmersedBody> bodies) {
   bodies_ = std::move(bodies);
   loads_.assign(bodies_.size(), BodyLoad{});
@@ -105,7 +114,9 @@ StepStats FlowSolver::step(double dt) {
   if (settings_.scheme == FlowSettings::Scheme::Auto)
     ab2 = dt > settings_.safety * limits_.euler * (1.0 + 1e-12);
   // The rate is kept every step, so that AB2 may follow an Euler step.
-  tentative_velocity(layout_, bc_, settings_.momentum, dt, u_, f_, &rate_, ab2 ? prev_dt_ : 0.0);
+  MomentumParams mp = settings_.momentum;
+  if (!body_[0].empty()) mp.body_force = &body_;
+  tentative_velocity(layout_, bc_, mp, dt, u_, f_, &rate_, ab2 ? prev_dt_ : 0.0);
   prev_dt_ = dt;
   if (ab2) ++ab2_steps_;
   // Incremental pressure correction (van Kan 1986; the predictor Uhlmann 2005 forces): the
@@ -116,6 +127,10 @@ StepStats FlowSolver::step(double dt) {
   correct_velocity(layout_, bc_, f_, p_, dt, f_);
   for (int c = 0; c < dims; ++c) face_halo_[c]->exchange(f_[c]);
   if (!bodies_.empty()) loads_ = forcing_.apply(bodies_, face_halo_, dt, f_);
+  // The increment starts from zero: the last step's increment is no better a guess, and where
+  // the old pressure already balances the forces (a fluid at rest under gravity) the right-hand
+  // side is round-off, which PETSc measures the old guess's residual against (DIVERGED_DTOL).
+  std::fill(phi_owned_.begin(), phi_owned_.end(), 0.0);
   st.solve = solver_->solve(pressure_rhs(layout_, f_, dt), phi_owned_);
   std::size_t i = 0;
   for (std::size_t kk = 0; kk < layout_.local().size(); ++kk)

@@ -57,6 +57,11 @@ public:
   // Largest relative change of cell width within the kernel's reach of a marker.
   double body_width_variation() const { return forcing_.width_variation_near(bodies_); }
   const std::vector<PatchArray>& kinematic_pressure() const { return p_; }
+  // The body force per mass on the faces that the following steps add to the momentum (the
+  // particles' reaction in a coupled run): zero until set; owned faces count, ghosts not.
+  VelocityParts& body_force();
+  const FaceHalos& face_halos() const { return face_halo_; }
+  const FluidHalo& centre_halo() const { return *centre_halo_; }
   std::string solver_method() const { return solver_->method(); }
   long ab2_steps() const { return ab2_steps_; } // steps taken with AB2 so far
   // Kinetic energy per density, 0.5 sum |u|^2 dV over the domain (centre-averaged); collective.
@@ -73,7 +78,7 @@ private:
   DirectForcing forcing_;
   std::vector<ImmersedBody> bodies_;
   std::vector<BodyLoad> loads_;
-  VelocityParts u_, f_, rate_;
+  VelocityParts u_, f_, rate_, body_;
   double prev_dt_ = 0.0;
   long ab2_steps_ = 0;
   struct Limits {

@@ -60,7 +60,8 @@ double momentum_rate(const FluidGrid& g, const MomentumParams& mp, const Velocit
         mp.nu * ((un - u0) / g.centre_gap(d, j + 1) - (u0 - us) / g.centre_gap(d, j));
     flux += area * (conv - visc);
   }
-  return -flux / volume + comp(mp.acceleration, c);
+  const double body = mp.body_force ? (*mp.body_force)[c][k].at(x) : 0.0;
+  return -flux / volume + comp(mp.acceleration, c) + body;
 }
 
 } // namespace

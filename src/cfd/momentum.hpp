@@ -9,9 +9,12 @@ struct MomentumParams {
   double nu = 1e-6;    // kinematic viscosity, m^2/s
   Vec3 acceleration;   // body force per mass (gravity), m/s^2
   double upwind = 0.0; // share of first-order upwinding blended into central convection
+  // A body force per mass on the faces (the particles' reaction in a coupled run, m/s^2),
+  // added like `acceleration`; null: none.
+  const VelocityParts* body_force = nullptr;
 };
 
-// F = u + dt (nu lap u - div(u u) + g) on every owned face that is not a boundary face, in
+// F = u + dt (nu lap u - div(u u) + g + b) on every owned face that is not a boundary face, in
 // finite-volume form on the graded grid (the control volume of face i spans the centres of
 // cells i-1 and i); boundary faces get F = u, outflow faces F of the face inside. Needs u's
 // ghosts filled (halo, then boundary conditions).
