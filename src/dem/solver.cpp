@@ -173,6 +173,14 @@ void Solver::update_ghosts() {
   comm_seconds_ += MPI_Wtime() - t0;
 }
 
+void Solver::fix_blocks(double min_width) {
+  if (steps > 0 || forces_valid_) throw RunError("Solver::fix_blocks: called after the first step");
+  settings_.min_block_width = min_width;
+  settings_.balance_threshold = 0.0;
+  const bool due = needs_rebuild(); // collective: asked on every rank
+  if (due || !blocks_ready_ || blocks_.min_width() < min_width) rebuild();
+}
+
 void Solver::prepare_forces() {
   if (forces_valid_) return;
   // The state may have been edited since the last rebuild (initial velocities): refresh

@@ -31,6 +31,8 @@ struct SolverSettings {
   double balance_threshold = 1.2;
   // At most one re-partition per this many rebuilds (a partition costs a migration).
   long balance_every = 10;
+  // Blocks at least this wide (0: one neighbour cut-off); see Solver::fix_blocks.
+  double min_block_width = 0.0;
 };
 
 // Load-balance bookkeeping, the same on every rank.
@@ -65,6 +67,10 @@ public:
   // Collective. Particles may also be added to `particles` directly: they belong to the rank
   // that adds them until the next rebuild moves them to their block's owner.
   void insert_due();
+  // A coupled run's fluid patches are the blocks: blocks at least `min_width` wide, never
+  // re-partitioned, set up now (the first rebuild, collective) so that their owners are known
+  // before the first forces. Before the first step.
+  void fix_blocks(double min_width);
   void step(); // collective
   // Takes over a particle state computed elsewhere (the GPU backend at the end of a run):
   // the particles of this rank, with `lost` the count lost there. Histories start at zero.

@@ -137,7 +137,11 @@ void Solver::rebuild() {
 
   const double cut = cutoff();
   cutoff_cache_ = cut;
-  if (!blocks_ready_ || blocks_.min_width() < cut) setup_blocks(cut);
+  if (blocks_ready_ && settings_.min_block_width > 0.0 && blocks_.min_width() < cut)
+    throw RunError("the neighbour cut-off (" + std::to_string(cut) +
+                   " m) grew past the fixed blocks' width (a coupled run's fluid cells)");
+  if (!blocks_ready_ || blocks_.min_width() < std::max(cut, settings_.min_block_width))
+    setup_blocks(cut);
 
   // Where each particle goes: its block's owner, or nowhere if it left through an open side.
   std::vector<int> block(mine.size(), -1);
@@ -175,7 +179,7 @@ void Solver::rebuild() {
 }
 
 void Solver::setup_blocks(double cut) {
-  blocks_.setup(domain_, cut);
+  blocks_.setup(domain_, std::max(cut, settings_.min_block_width));
   // Over two cut-offs, a pair has one periodic image in reach (rows list a partner once).
   const Vec3 L = domain_.length();
   const double len[3] = {L.x, L.y, L.z};
