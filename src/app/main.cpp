@@ -8,6 +8,7 @@
 #ifdef PSTAC_WITH_CFD
 #include "cfd/petsc_session.hpp"
 #include "cfd/registration.hpp"
+#include "coupling/registration.hpp"
 #endif
 
 #include <algorithm>
@@ -30,6 +31,7 @@ int run(int argc, char** argv) {
   studies::register_studies(); // the application assembles the registry (DESIGN.md)
 #ifdef PSTAC_WITH_CFD
   cfd::register_cfd();
+  coupling::register_coupled();
 #endif
 
   std::vector<std::pair<std::string, std::string>> names;

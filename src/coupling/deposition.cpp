@@ -23,7 +23,7 @@ struct AxisWeights {
   double w[2] = {0.0, 0.0};
 };
 
-AxisWeights axis_weights(const FluidGrid& g, int a, double x) {
+AxisWeights axis_weights(const FluidGrid& g, int a, double x, Loc loc) {
   AxisWeights aw;
   if (a >= g.dims()) { // the one cell of a 2D grid's z axis
     aw.count = 1;
@@ -31,6 +31,16 @@ AxisWeights axis_weights(const FluidGrid& g, int a, double x) {
     return aw;
   }
   const int i = g.cell_near(a, x);
+  if (cfd::face_axis(loc) == a) {
+    // Along a face field's own axis the tent spans the cell's two faces; both exist (at a
+    // non-periodic side the boundary face, which keeps its boundary value: the wall takes it).
+    aw.first = i;
+    aw.count = 2;
+    const double t = std::clamp((x - g.face(a, i)) / g.width(a, i), 0.0, 1.0);
+    aw.w[0] = 1.0 - t;
+    aw.w[1] = t;
+    return aw;
+  }
   // The centre below x and the one above it.
   const int j = x < g.centre(a, i) ? i - 1 : i;
   const double c0 = g.centre(a, j), c1 = g.centre(a, j + 1);
@@ -72,26 +82,54 @@ int patch_for(const FluidLayout& layout, const std::array<AxisWeights, 3>& aw) {
   return best;
 }
 
-} // namespace
+// The tent's elements around x in the local patch array that holds them all.
+struct Footprint {
+  int k = -1;
+  std::array<AxisWeights, 3> aw;
+};
 
-void deposit(const FluidLayout& layout, std::vector<PatchArray>& parts, const Vec3& x,
-             double amount) {
+Footprint footprint(const FluidLayout& layout, const std::vector<PatchArray>& parts, const Vec3& x,
+                    Loc loc) {
   const FluidGrid& g = layout.grid();
-  const std::array<AxisWeights, 3> aw{axis_weights(g, 0, x.x), axis_weights(g, 1, x.y),
-                                      axis_weights(g, 2, x.z)};
-  const int k = patch_for(layout, aw);
-  if (k < 0) throw RunError("deposit: this rank owns no fluid patch");
-  PatchArray& f = parts[k];
+  Footprint fp;
+  fp.aw = {axis_weights(g, 0, x.x, loc), axis_weights(g, 1, x.y, loc),
+           axis_weights(g, 2, x.z, loc)};
+  fp.k = patch_for(layout, fp.aw);
+  if (fp.k < 0) throw RunError("deposit: this rank owns no fluid patch");
+  const PatchArray& f = parts[fp.k];
   for (int a = 0; a < 3; ++a)
-    if (aw[a].first < f.first(a) || aw[a].first + aw[a].count > f.last(a))
+    if (fp.aw[a].first < f.first(a) || fp.aw[a].first + fp.aw[a].count > f.last(a))
       throw RunError("deposit: a particle at (" + std::to_string(x.x) + ", " + std::to_string(x.y) +
                      ", " + std::to_string(x.z) +
                      ") lies outside its rank's fluid patches and their ghosts");
+  return fp;
+}
+
+// fn(element, weight) over the footprint.
+template <class F> void for_footprint(const Footprint& fp, F&& fn) {
+  const auto& aw = fp.aw;
   for (int c = 0; c < aw[2].count; ++c)
     for (int b = 0; b < aw[1].count; ++b)
       for (int a = 0; a < aw[0].count; ++a)
-        f(aw[0].first + a, aw[1].first + b, aw[2].first + c) +=
-            amount * aw[0].w[a] * aw[1].w[b] * aw[2].w[c];
+        fn(aw[0].first + a, aw[1].first + b, aw[2].first + c, aw[0].w[a] * aw[1].w[b] * aw[2].w[c]);
+}
+
+} // namespace
+
+void deposit(const FluidLayout& layout, std::vector<PatchArray>& parts, const Vec3& x,
+             double amount, Loc loc) {
+  const Footprint fp = footprint(layout, parts, x, loc);
+  PatchArray& f = parts[fp.k];
+  for_footprint(fp, [&](int i, int j, int k, double w) { f(i, j, k) += amount * w; });
+}
+
+double gather(const FluidLayout& layout, const std::vector<PatchArray>& parts, const Vec3& x,
+              Loc loc) {
+  const Footprint fp = footprint(layout, parts, x, loc);
+  const PatchArray& f = parts[fp.k];
+  double v = 0.0;
+  for_footprint(fp, [&](int i, int j, int k, double w) { v += w * f(i, j, k); });
+  return v;
 }
 
 std::vector<PatchArray> solid_fraction(const FluidLayout& layout, const cfd::FluidHalo& centre_halo,

@@ -17,8 +17,16 @@ namespace pstac::coupling {
 // local patch holding its cell, or the nearest one (a particle's block boundary and the
 // patch's, snapped to cell faces, differ by less than a cell); RunError if x lies too far
 // outside this rank's patches for their ghosts to hold the footprint.
+// With `loc` a face field (made with that Loc), the tent along the face axis spans the two
+// faces of x's cell, the other axes as at centres.
 void deposit(const cfd::FluidLayout& layout, std::vector<cfd::PatchArray>& parts, const Vec3& x,
-             double amount);
+             double amount, cfd::Loc loc = cfd::Loc::Centre);
+
+// The transpose of deposit: the field at x weighted by the same tent (ghosts must be filled),
+// e.g. the fluid velocity or fluid fraction a particle sees. Linear interpolation away from
+// non-periodic sides; at them the share of the missing centre goes to the one inside.
+double gather(const cfd::FluidLayout& layout, const std::vector<cfd::PatchArray>& parts,
+              const Vec3& x, cfd::Loc loc = cfd::Loc::Centre);
 
 // The solid volume fraction of the cells: each particle's volume deposited, the ghosts
 // accumulated, divided by the cell volume. `x` and `volume`: this rank's particles.

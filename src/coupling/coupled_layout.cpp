@@ -1,0 +1,58 @@
+#include "coupling/coupled_layout.hpp"
+
+#include "cfd/grid_loops.hpp"
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pstac::coupling {
+
+cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
+                              const std::string& where) {
+  const dem::Domain& dom = solver.domain();
+  double h = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = cfd::comp(dom.lo, a), hi = cfd::comp(dom.hi, a);
+    const double tol = 1e-9 * (hi - lo);
+    if (std::fabs(grid.lo(a) - lo) > tol || std::fabs(grid.hi(a) - hi) > tol)
+      throw CollectiveInputError(where + ": the fluid box along " + std::string(1, "xyz"[a]) +
+                                 " (" + std::to_string(grid.lo(a)) + " to " +
+                                 std::to_string(grid.hi(a)) + " m) is not the [domain] box (" +
+                                 std::to_string(lo) + " to " + std::to_string(hi) + " m)");
+    if (grid.periodic(a) != dom.periodic[a])
+      throw CollectiveInputError(where +
+                                 ": the fluid's and the particles' periodic sides "
+                                 "differ along " +
+                                 std::string(1, "xyz"[a]));
+    const double mean = (hi - lo) / grid.cells(a);
+    for (int i = 0; i < grid.cells(a); ++i)
+      if (std::fabs(grid.width(a, i) - mean) > 1e-6 * mean)
+        throw CollectiveInputError(where + ": coupled runs need a uniform fluid grid (axis " +
+                                   std::string(1, "xyz"[a]) + " is graded)");
+    h = std::max(h, mean);
+  }
+  // Blocks as many (widest) cells wide as the fluid's ghost layers (a patch holds at least
+  // that many cells), or as wide as the neighbour cut-off needs.
+  const int cells_per_block = std::max(1, std::max({grid.ghost(0), grid.ghost(1), grid.ghost(2)}));
+  solver.fix_blocks(cells_per_block * h * (1.0 - 1e-9));
+  const parallel::BlockGrid& blocks = solver.blocks();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = cfd::comp(dom.lo, a), len = cfd::comp(dom.hi, a) - lo;
+    const int nb = blocks.dims(a);
+    for (int b = 1; b < nb; ++b) {
+      const double x = lo + len * b / nb;
+      const double cells = (x - grid.lo(a)) / grid.width(a, 0);
+      if (std::fabs(cells - std::round(cells)) > 1e-6)
+        throw CollectiveInputError(
+            where + ": the particles' blocks (" + std::to_string(nb) + " along " +
+            std::string(1, "xyz"[a]) + ") do not fall on the fluid's cell faces (" +
+            std::to_string(grid.cells(a)) +
+            " cells): give every axis the same cell width, with an even cell count (blocks are "
+            "two cells wide)");
+    }
+  }
+  return cfd::plan_patches(grid, blocks, solver.block_owner(), 1);
+}
+
+} // namespace pstac::coupling

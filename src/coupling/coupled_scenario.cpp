@@ -1,0 +1,316 @@
+// Scenario "coupled": particles in a fluid, coupled both ways (unresolved CFD-DEM) on one
+// decomposition: the DEM steps sub-cycle inside each fluid step.
+#include "cfd/flow_case.hpp"
+#include "cfd/flow_output.hpp"
+#include "cfd/petsc_session.hpp"
+#include "core/config/schema_keys.hpp"
+#include "core/error.hpp"
+#include "coupling/coupled_layout.hpp"
+#include "coupling/fluid_coupling.hpp"
+#include "coupling/registration.hpp"
+#include "io/timeseries_csv.hpp"
+#include "scenarios/dem_run.hpp"
+#include "scenarios/dem_setup.hpp"
+#include "scenarios/registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace pstac::coupling {
+
+namespace {
+
+using config::Dim;
+using config::key;
+using config::real_key;
+using config::Type;
+
+config::Schema make_schema() {
+  config::Schema s;
+  s.scenario = "coupled";
+  s.help = "Particles in an incompressible fluid, coupled both ways (unresolved CFD-DEM: drag, "
+           "pressure gradient, the reaction on the fluid), DEM steps sub-cycled in each fluid "
+           "step.";
+  scenarios::add_dem_schema(s);
+  cfd::add_flow_schema(s);
+  for (config::KeySpec& k : s.section("cfd").keys)
+    if (k.name == "end_time") {
+      k.required = false;
+      k.default_value = "0";
+      k.help = "Not used: [simulation] duration ends a coupled run.";
+    }
+  auto& c = s.section("coupling");
+  c.help = "The particle-fluid exchange (src/coupling/fluid_coupling.hpp states the model).";
+  c.keys = {
+      config::choice("drag", {"di_felice", "schiller_naumann"}, "di_felice",
+                     "Drag law: di_felice (Di Felice 1994: a sphere among others, the local fluid "
+                     "fraction) or schiller_naumann (a single sphere in clear fluid)."),
+      key("two_way", Type::Bool, Dim::None, "on",
+          "Whether the fluid feels the drag's reaction (off: the particles only feel the fluid)."),
+      key("dem_steps", Type::Integer, Dim::None, "0",
+          "DEM steps per fluid step (0: from interval).", 0, 1e9),
+      real_key("interval", Dim::Time, "0",
+               "The fluid's time step, a whole number of DEM steps (0: dem_steps sets it).", 0.0,
+               1e9),
+      real_key("min_cell_diameters", Dim::None, "1.5",
+               "Smallest fluid cell width allowed, in largest particle diameters: finer cells "
+               "cannot hold a particle's volume (unresolved coupling needs cells larger than the "
+               "particles).",
+               1.0, 1e6),
+      real_key("max_cell_diameters", Dim::None, "50",
+               "Largest fluid cell width allowed, in smallest particle diameters: coarser cells "
+               "smear a bed's fluid fraction and the flow around it beyond what the drag laws "
+               "were fitted for.",
+               1.0, 1e9),
+      real_key("min_fluid_fraction", Dim::None, "0.2",
+               "Floor of the fluid fraction the drag law sees.", 0.01, 1.0),
+  };
+  s.section("output").keys.push_back(real_key(
+      "field_interval", Dim::Time, "0",
+      "Simulated time between fluid field snapshots (HDF5 + fluid.xdmf); 0: the last only.", 0.0,
+      1e9));
+  return s;
+}
+
+const config::Schema& coupled_schema() {
+  static const config::Schema schema = make_schema();
+  return schema;
+}
+
+cfd::FlowCase read_case(const config::Config& cfg) {
+  try {
+    return cfd::read_flow_case(cfg);
+  } catch (const CollectiveInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw CollectiveInputError(e.what());
+  }
+}
+
+// DEM steps per fluid step from [coupling] dem_steps or interval.
+long dem_steps_per_fluid_step(const config::Config& cfg, double dem_dt) {
+  const long n = static_cast<long>(cfg.integer("coupling", "dem_steps"));
+  const double interval = cfg.real("coupling", "interval");
+  if ((n > 0) == (interval > 0.0))
+    throw CollectiveInputError(cfg.where("coupling", "dem_steps") +
+                               ": give exactly one of [coupling] dem_steps and interval");
+  if (n > 0) return n;
+  const double steps = interval / dem_dt;
+  const long whole = std::lround(steps);
+  if (whole < 1 || std::fabs(steps - whole) > 1e-6 * steps)
+    throw CollectiveInputError(
+        cfg.where("coupling", "interval") + ": " + std::to_string(interval) + " s is " +
+        std::to_string(steps) + " DEM steps of " + std::to_string(dem_dt) +
+        " s, not a whole number: use dem_steps, or set [simulation] timestep so that it divides");
+  return whole;
+}
+
+// Largest and smallest particle diameters that exist or will be inserted (all ranks).
+std::pair<double, double> diameter_range(const dem::Solver& solver) {
+  double dmax = 0.0, dmin = 1e300;
+  for (std::size_t i = 0; i < solver.owned_count(); ++i) {
+    dmax = std::max(dmax, 2.0 * solver.particles.radius[i]);
+    dmin = std::min(dmin, 2.0 * solver.particles.radius[i]);
+  }
+  for (const auto& ins : solver.inserters()) {
+    dmax = std::max(dmax, ins.spec().sizes.max_diameter());
+    dmin = std::min(dmin, ins.spec().sizes.min_diameter());
+  }
+  double v[2] = {dmax, -dmin};
+  MPI_Allreduce(MPI_IN_PLACE, v, 2, MPI_DOUBLE, MPI_MAX, solver.comm());
+  return {-v[1], v[0]};
+}
+
+void check_cell_size(const config::Config& cfg, const cfd::FluidGrid& grid,
+                     const dem::Solver& solver) {
+  const auto [dmin, dmax] = diameter_range(solver);
+  if (dmax <= 0.0) return;
+  double hmin = 1e300, hmax = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    hmin = std::min(hmin, grid.min_width(a));
+    hmax = std::max(hmax, (grid.hi(a) - grid.lo(a)) / grid.cells(a));
+  }
+  const double lo = cfg.real("coupling", "min_cell_diameters");
+  const double hi = cfg.real("coupling", "max_cell_diameters");
+  if (hmin < lo * dmax)
+    throw CollectiveInputError(
+        cfg.where("coupling", "min_cell_diameters") + ": the fluid cells (" + std::to_string(hmin) +
+        " m) are finer than " + std::to_string(lo) + " times the largest particle diameter (" +
+        std::to_string(dmax) +
+        " m): unresolved coupling needs cells larger than the particles; coarsen [grid]");
+  if (hmax > hi * dmin)
+    throw CollectiveInputError(cfg.where("coupling", "max_cell_diameters") + ": the fluid cells (" +
+                               std::to_string(hmax) + " m) are coarser " + "than " +
+                               std::to_string(hi) + " times the smallest particle diameter (" +
+                               std::to_string(dmin) + " m); refine [grid]");
+}
+
+CouplingSettings read_settings(const config::Config& cfg, const cfd::FlowCase& fc) {
+  CouplingSettings s;
+  s.drag = cfg.string("coupling", "drag") == "schiller_naumann" ? DragLaw::SchillerNaumann
+                                                                : DragLaw::DiFelice;
+  s.density = fc.density;
+  s.viscosity = fc.settings.momentum.nu * fc.density;
+  s.two_way = cfg.boolean("coupling", "two_way");
+  s.min_fluid_fraction = cfg.real("coupling", "min_fluid_fraction");
+  return s;
+}
+
+// Mean velocity of all particles (zero when there are none); collective.
+Vec3 mean_velocity(const dem::Solver& solver) {
+  double v[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < solver.owned_count(); ++i) {
+    v[0] += solver.particles.v[i].x;
+    v[1] += solver.particles.v[i].y;
+    v[2] += solver.particles.v[i].z;
+    v[3] += 1.0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, v, 4, MPI_DOUBLE, MPI_SUM, solver.comm());
+  return v[3] > 0 ? Vec3{v[0] / v[3], v[1] / v[3], v[2] / v[3]} : Vec3{};
+}
+
+int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  cfd::FlowCase fc = read_case(cfg);
+  cfd::ensure_petsc(ctx.command_line);
+  scenarios::DemSetup setup = scenarios::build_dem(cfg, ctx.comm);
+  dem::Solver& solver = *setup.solver;
+  if (setup.backend == "cuda")
+    throw CollectiveInputError(cfg.where("simulation", "backend") +
+                               ": coupled runs step the particles on the CPU (the fluid's "
+                               "forces are not on the GPU backend yet)");
+  setup.backend = "cpu";
+  if (fc.fixed_dt > 0.0)
+    throw CollectiveInputError(cfg.where("cfd", "dt") +
+                               ": a coupled run's fluid step is [coupling] dem_steps or interval");
+  const Vec3 g = solver.settings().gravity;
+  if (cfg.user_set("fluid", "gravity") && norm(fc.settings.momentum.acceleration - g) > 1e-12)
+    throw CollectiveInputError(cfg.where("fluid", "gravity") +
+                               ": in a coupled run the fluid falls with [simulation] gravity");
+  fc.settings.momentum.acceleration = g; // the hydrostatic pressure buoys the particles
+  const double dem_dt = solver.settings().dt;
+  const long per_fluid = dem_steps_per_fluid_step(cfg, dem_dt);
+  const double fluid_dt = per_fluid * dem_dt;
+
+  const cfd::FluidGrid grid(fc.axes, fc.dims, fc.periodic, 2, cfg.source_file() + ": [grid]");
+  if (grid.dims() != 3)
+    throw CollectiveInputError(cfg.where("grid", "dims") + ": coupled runs need a 3D grid");
+  solver.insert_due();
+  check_cell_size(cfg, grid, solver);
+  const cfd::PatchPlan plan = shared_patches(grid, solver, cfg.where("grid", "lo"));
+  const cfd::FluidLayout layout(grid, plan.cuts, plan.owner, ctx.comm);
+  cfd::FlowSolver flow(layout, fc.bc, fc.settings);
+  const double limit = flow.stable_dt() / fc.settings.safety;
+  if (fluid_dt > limit)
+    throw CollectiveInputError(cfg.where("coupling", per_fluid > 0 ? "dem_steps" : "interval") +
+                               ": the fluid step " + std::to_string(fluid_dt) +
+                               " s is above the fluid's stable limit " + std::to_string(limit) +
+                               " s (viscous limit at rest); take fewer DEM steps per fluid step");
+  auto owned_coupling = std::make_unique<FluidCoupling>(flow, read_settings(cfg, fc));
+  FluidCoupling& coupling = *owned_coupling;
+  solver.add_contributor(std::move(owned_coupling));
+
+  io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
+  const bool root = dir.is_root();
+  const bool talk = root && !ctx.quiet && !ctx.nested;
+  if (talk)
+    std::printf("pstac: coupled: fluid %d x %d x %d cells in %d patches (the particles' blocks), "
+                "one fluid step per %ld DEM steps (%.4g s), drag %s, %s\n",
+                grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(), per_fluid,
+                fluid_dt, cfg.string("coupling", "drag").c_str(),
+                coupling.settings().two_way ? "two-way" : "one-way (no reaction on the fluid)");
+  std::unique_ptr<io::TimeSeriesWriter> series;
+  if (root)
+    series = std::make_unique<io::TimeSeriesWriter>(
+        dir.root() / "coupling.csv", std::vector<io::Column>{{"time", "s"},
+                                                             {"drag_x", "N"},
+                                                             {"drag_y", "N"},
+                                                             {"drag_z", "N"},
+                                                             {"pressure_force_z", "N"},
+                                                             {"particle_velocity_x", "m/s"},
+                                                             {"particle_velocity_y", "m/s"},
+                                                             {"particle_velocity_z", "m/s"},
+                                                             {"max_solid_fraction", ""},
+                                                             {"fluid_kinetic_energy", "m^5/s^2"},
+                                                             {"pressure_iterations", ""}});
+  cfd::FieldSeries fields{flow, dir, fc.density, {}, {}};
+  const double field_every = fc.field_interval;
+  double next_field = field_every > 0.0 ? field_every : 1e300;
+  long since = 0, fluid_steps = 0, total_its = 0;
+  // The fluid leads: each fluid step, from the particles' fields of its start, is taken before
+  // the DEM steps it spans (the first before the first DEM step, so that the particles start in
+  // the hydrostatic pressure); the drag's reaction of those steps enters the next one.
+  auto advance_fluid = [&] {
+    coupling.update_fields(solver.particles, solver.owned_indices());
+    const double lim = flow.stable_dt() / fc.settings.safety;
+    if (fluid_dt > lim)
+      throw RunError("coupled: at t = " + std::to_string(flow.time()) + " s the fluid step " +
+                     std::to_string(fluid_dt) + " s exceeds the fluid's stable limit " +
+                     std::to_string(lim) + " s: lower [coupling] dem_steps or interval");
+    const cfd::StepStats st = flow.step(fluid_dt);
+    if (!st.solve.converged)
+      throw RunError("coupled: the pressure solve did not converge at fluid step " +
+                     std::to_string(flow.steps()) + " (" + st.solve.reason + ")");
+    if (!std::isfinite(st.change))
+      throw RunError("coupled: the fluid velocity is no longer finite at t = " +
+                     std::to_string(flow.time()) + " s");
+    coupling.after_fluid_step();
+    ++fluid_steps;
+    total_its += st.solve.iterations;
+    coupling.reduce(ctx.comm);
+    const Vec3 vp = mean_velocity(solver);
+    const double ke = flow.kinetic_energy();
+    if (series) {
+      const Vec3 d = coupling.drag_force();
+      series->append({solver.time, d.x, d.y, d.z, coupling.pressure_force().z, vp.x, vp.y, vp.z,
+                      coupling.max_solid_fraction(), ke, static_cast<double>(st.solve.iterations)});
+    }
+    if (flow.time() >= next_field * (1.0 - 1e-12)) {
+      fields.write();
+      next_field += field_every;
+    }
+  };
+  auto after_dem_step = [&] {
+    if (++since < per_fluid) return;
+    since = 0;
+    advance_fluid();
+  };
+  advance_fluid();
+  io::Summary summary;
+  const scenarios::DemRunResult run =
+      scenarios::run_dem(cfg, ctx, setup, dir, summary, after_dem_step);
+  if (fields.times.empty() || fields.times.back() != flow.time()) fields.write();
+  if (series) series->close();
+  summary.set("coupling.fluid_steps", fluid_steps);
+  summary.set("coupling.dem_steps_per_fluid_step", per_fluid);
+  summary.set("coupling.fluid_dt_s", fluid_dt);
+  summary.set("coupling.drag_law", cfg.string("coupling", "drag"));
+  summary.set("coupling.two_way", coupling.settings().two_way);
+  summary.set("coupling.pressure_iterations_mean",
+              fluid_steps > 0 ? static_cast<double>(total_its) / fluid_steps : 0.0);
+  summary.set("coupling.fluid_cells", grid.total_cells());
+  summary.set("coupling.patches", layout.patch_count());
+  const Vec3 vp = mean_velocity(solver);
+  summary.set("coupling.final_particle_velocity_m_s", std::vector<double>{vp.x, vp.y, vp.z});
+  summary.set("coupling.max_solid_fraction", coupling.max_solid_fraction());
+  if (root) {
+    summary.write(dir.summary_json());
+    if (!ctx.nested)
+      std::printf("pstac: coupled: %ld fluid steps, mean particle velocity (%.4g, %.4g, %.4g) "
+                  "m/s at t = %.4g s, %.1f s wall; results in %s\n",
+                  fluid_steps, vp.x, vp.y, vp.z, solver.time, run.wall_seconds, dir.root().c_str());
+  }
+  return 0;
+}
+
+} // namespace
+
+void register_coupled() {
+  scenarios::add_scenario({"coupled",
+                           "particles in a fluid, coupled both ways (unresolved CFD-DEM: drag, "
+                           "pressure gradient, reaction; DEM sub-cycled in the fluid step)",
+                           &coupled_schema, &coupled_run});
+}
+
+} // namespace pstac::coupling
