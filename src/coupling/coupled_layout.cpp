@@ -5,11 +5,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 namespace pstac::coupling {
 
+namespace {
+// Numbers in messages: six significant digits, no trailing zeros.
+std::string num(double v) {
+  return fmt::format("{:.6g}", v);
+}
+} // namespace
+
 cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
-                              const std::string& where) {
+                              const config::Config& cfg) {
+  const std::string where = cfg.where("grid", "lo");
   const dem::Domain& dom = solver.domain();
   double h = 0.0;
   for (int a = 0; a < 3; ++a) {
@@ -17,9 +26,9 @@ cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
     const double tol = 1e-9 * (hi - lo);
     if (std::fabs(grid.lo(a) - lo) > tol || std::fabs(grid.hi(a) - hi) > tol)
       throw CollectiveInputError(where + ": the fluid box along " + std::string(1, "xyz"[a]) +
-                                 " (" + std::to_string(grid.lo(a)) + " to " +
-                                 std::to_string(grid.hi(a)) + " m) is not the [domain] box (" +
-                                 std::to_string(lo) + " to " + std::to_string(hi) + " m)");
+                                 " (" + num(grid.lo(a)) + " to " + num(grid.hi(a)) +
+                                 " m) is not the [domain] box (" + num(lo) + " to " + num(hi) +
+                                 " m)");
     if (grid.periodic(a) != dom.periodic[a])
       throw CollectiveInputError(where +
                                  ": the fluid's and the particles' periodic sides "
@@ -28,7 +37,8 @@ cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
     const double mean = (hi - lo) / grid.cells(a);
     for (int i = 0; i < grid.cells(a); ++i)
       if (std::fabs(grid.width(a, i) - mean) > 1e-6 * mean)
-        throw CollectiveInputError(where + ": coupled runs need a uniform fluid grid (axis " +
+        throw CollectiveInputError(cfg.where("grid", std::string("grading_") + "xyz"[a]) +
+                                   ": coupled runs need a uniform fluid grid (axis " +
                                    std::string(1, "xyz"[a]) + " is graded)");
     h = std::max(h, mean);
   }
@@ -45,9 +55,8 @@ cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
       const double cells = (x - grid.lo(a)) / grid.width(a, 0);
       if (std::fabs(cells - std::round(cells)) > 1e-6)
         throw CollectiveInputError(
-            where + ": the particles' blocks (" + std::to_string(nb) + " along " +
-            std::string(1, "xyz"[a]) + ") do not fall on the fluid's cell faces (" +
-            std::to_string(grid.cells(a)) +
+            where + ": the particles' blocks (" + num(nb) + " along " + std::string(1, "xyz"[a]) +
+            ") do not fall on the fluid's cell faces (" + num(grid.cells(a)) +
             " cells): give every axis the same cell width, with an even cell count (blocks are "
             "two cells wide)");
     }

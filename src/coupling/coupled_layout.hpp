@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cfd/fluid_layout.hpp"
+#include "core/config/config.hpp"
 #include "dem/solver.hpp"
 
 namespace pstac::coupling {
@@ -10,9 +11,9 @@ namespace pstac::coupling {
 // the patch plan with one patch per block, owned by the block's owner, so that particles and
 // the fluid cells around them live on the same rank. CollectiveInputError where the grid
 // and the particle domain differ (box, periodic sides) or where block boundaries cannot lie
-// on cell faces (a graded grid, or cells of different widths along the axes). `where` names
-// the config's [grid] section for the messages. Collective (the first rebuild).
+// on cell faces (a graded grid, or cells of different widths along the axes), naming cfg's
+// [grid] keys. Collective (the first rebuild).
 cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
-                              const std::string& where);
+                              const config::Config& cfg);
 
 } // namespace pstac::coupling

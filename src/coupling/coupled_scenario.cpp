@@ -16,9 +16,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
 #include <memory>
 
 namespace pstac::coupling {
+
+namespace {
+// Numbers in messages: six significant digits, no trailing zeros.
+std::string num(double v) {
+  return fmt::format("{:.6g}", v);
+}
+} // namespace
 
 namespace {
 
@@ -101,8 +109,8 @@ long dem_steps_per_fluid_step(const config::Config& cfg, double dem_dt) {
   const long whole = std::lround(steps);
   if (whole < 1 || std::fabs(steps - whole) > 1e-6 * steps)
     throw CollectiveInputError(
-        cfg.where("coupling", "interval") + ": " + std::to_string(interval) + " s is " +
-        std::to_string(steps) + " DEM steps of " + std::to_string(dem_dt) +
+        cfg.where("coupling", "interval") + ": " + num(interval) + " s is " + num(steps) +
+        " DEM steps of " + num(dem_dt) +
         " s, not a whole number: use dem_steps, or set [simulation] timestep so that it divides");
   return whole;
 }
@@ -136,15 +144,14 @@ void check_cell_size(const config::Config& cfg, const cfd::FluidGrid& grid,
   const double hi = cfg.real("coupling", "max_cell_diameters");
   if (hmin < lo * dmax)
     throw CollectiveInputError(
-        cfg.where("coupling", "min_cell_diameters") + ": the fluid cells (" + std::to_string(hmin) +
-        " m) are finer than " + std::to_string(lo) + " times the largest particle diameter (" +
-        std::to_string(dmax) +
+        cfg.where("coupling", "min_cell_diameters") + ": the fluid cells (" + num(hmin) +
+        " m) are finer than " + num(lo) + " times the largest particle diameter (" + num(dmax) +
         " m): unresolved coupling needs cells larger than the particles; coarsen [grid]");
   if (hmax > hi * dmin)
     throw CollectiveInputError(cfg.where("coupling", "max_cell_diameters") + ": the fluid cells (" +
-                               std::to_string(hmax) + " m) are coarser " + "than " +
-                               std::to_string(hi) + " times the smallest particle diameter (" +
-                               std::to_string(dmin) + " m); refine [grid]");
+                               num(hmax) + " m) are coarser " + "than " + num(hi) +
+                               " times the smallest particle diameter (" + num(dmin) +
+                               " m); refine [grid]");
 }
 
 CouplingSettings read_settings(const config::Config& cfg, const cfd::FlowCase& fc) {
@@ -198,14 +205,14 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     throw CollectiveInputError(cfg.where("grid", "dims") + ": coupled runs need a 3D grid");
   solver.insert_due();
   check_cell_size(cfg, grid, solver);
-  const cfd::PatchPlan plan = shared_patches(grid, solver, cfg.where("grid", "lo"));
+  const cfd::PatchPlan plan = shared_patches(grid, solver, cfg);
   const cfd::FluidLayout layout(grid, plan.cuts, plan.owner, ctx.comm);
   cfd::FlowSolver flow(layout, fc.bc, fc.settings);
   const double limit = flow.stable_dt() / fc.settings.safety;
   if (fluid_dt > limit)
     throw CollectiveInputError(cfg.where("coupling", per_fluid > 0 ? "dem_steps" : "interval") +
-                               ": the fluid step " + std::to_string(fluid_dt) +
-                               " s is above the fluid's stable limit " + std::to_string(limit) +
+                               ": the fluid step " + num(fluid_dt) +
+                               " s is above the fluid's stable limit " + num(limit) +
                                " s (viscous limit at rest); take fewer DEM steps per fluid step");
   auto owned_coupling = std::make_unique<FluidCoupling>(flow, read_settings(cfg, fc));
   FluidCoupling& coupling = *owned_coupling;
@@ -245,16 +252,16 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     coupling.update_fields(solver.particles, solver.owned_indices());
     const double lim = flow.stable_dt() / fc.settings.safety;
     if (fluid_dt > lim)
-      throw RunError("coupled: at t = " + std::to_string(flow.time()) + " s the fluid step " +
-                     std::to_string(fluid_dt) + " s exceeds the fluid's stable limit " +
-                     std::to_string(lim) + " s: lower [coupling] dem_steps or interval");
+      throw RunError("coupled: at t = " + num(flow.time()) + " s the fluid step " + num(fluid_dt) +
+                     " s exceeds the fluid's stable limit " + num(lim) +
+                     " s: lower [coupling] dem_steps or interval");
     const cfd::StepStats st = flow.step(fluid_dt);
     if (!st.solve.converged)
       throw RunError("coupled: the pressure solve did not converge at fluid step " +
-                     std::to_string(flow.steps()) + " (" + st.solve.reason + ")");
+                     num(flow.steps()) + " (" + st.solve.reason + ")");
     if (!std::isfinite(st.change))
-      throw RunError("coupled: the fluid velocity is no longer finite at t = " +
-                     std::to_string(flow.time()) + " s");
+      throw RunError("coupled: the fluid velocity is no longer finite at t = " + num(flow.time()) +
+                     " s");
     coupling.after_fluid_step();
     ++fluid_steps;
     total_its += st.solve.iterations;
