@@ -38,7 +38,8 @@ FlowSolver::FlowSolver(const FluidLayout& layout, const Boundaries& bc,
     phi_.push_back(p_.back());
   }
   phi_owned_.assign(layout.owned_cells(), 0.0);
-  const std::vector<PatchArray> number = cell_numbers(layout, *centre_halo_);
+  number_ = cell_numbers(layout, *centre_halo_);
+  const std::vector<PatchArray>& number = number_;
   solver_ =
       std::make_unique<PressureSolver>(layout.comm(), layout.owned_cells(), layout.first_cell(),
                                        pressure_matrix(layout, bc_, number), !bc_.any_outflow(dims),
@@ -59,6 +60,54 @@ VelocityParts& FlowSolver::body_force() {
         body_[c].push_back(layout_.make_array(static_cast<int>(k), static_cast<Loc>(c)));
   }
   return body_;
+}
+
+void FlowSolver::set_fluid_fraction(const std::vector<PatchArray>& eps, double dt) {
+  const FluidGrid& g = layout_.grid();
+  const int dims = g.dims();
+  if (eps_face_[0].empty()) {
+    for (int c = 0; c < dims; ++c)
+      for (std::size_t k = 0; k < layout_.local().size(); ++k)
+        eps_face_[c].push_back(layout_.make_array(static_cast<int>(k), static_cast<Loc>(c)));
+  }
+  // d eps / dt over the last interval (none at the first call).
+  if (!eps_.empty() && dt > 0.0) {
+    deps_dt_ = eps;
+    for (std::size_t k = 0; k < eps.size(); ++k)
+      for (std::size_t j = 0; j < eps[k].values().size(); ++j)
+        deps_dt_[k].values()[j] = (eps[k].values()[j] - eps_[k].values()[j]) / dt;
+    prev_eps_dt_ = dt;
+  }
+  eps_ = eps;
+  // On the faces: the mean of the two cells (a wall's face: the cell inside).
+  for (int c = 0; c < dims; ++c) {
+    for (std::size_t kk = 0; kk < eps_face_[c].size(); ++kk) {
+      PatchArray& ef = eps_face_[c][kk];
+      const PatchArray& ec = eps[kk];
+      auto stored = [&](const std::array<int, 3>& x) {
+        for (int a = 0; a < 3; ++a)
+          if (x[a] < ec.first(a) || x[a] >= ec.last(a)) return false;
+        return true;
+      };
+      std::array<int, 3> f{};
+      for (f[2] = ef.first(2); f[2] < ef.last(2); ++f[2])
+        for (f[1] = ef.first(1); f[1] < ef.last(1); ++f[1])
+          for (f[0] = ef.first(0); f[0] < ef.last(0); ++f[0]) {
+            const std::array<int, 3> lo = shifted(f, c, -1);
+            const bool has_lo = stored(lo) && (g.periodic(c) || f[c] > 0);
+            const bool has_hi = stored(f) && (g.periodic(c) || f[c] < g.cells(c));
+            ef.at(f) = has_lo && has_hi ? 0.5 * (ec.at(lo) + ec.at(f))
+                       : has_lo         ? ec.at(lo)
+                       : has_hi         ? ec.at(f)
+                                        : 1.0;
+          }
+    }
+    face_halo_[c]->exchange(eps_face_[c]);
+  }
+  solver_ = std::make_unique<PressureSolver>(
+      layout_.comm(), layout_.owned_cells(), layout_.first_cell(),
+      pressure_matrix(layout_, bc_, number_, &eps_face_), !bc_.any_outflow(dims), settings_.rtol,
+      settings_.petsc_options);
 }
 
 void FlowSolver::set_bodies(std::vector<ImmersedBody> bodies) {
@@ -131,7 +180,10 @@ StepStats FlowSolver::step(double dt) {
   // the old pressure already balances the forces (a fluid at rest under gravity) the right-hand
   // side is round-off, which PETSc measures the old guess's residual against (DIVERGED_DTOL).
   std::fill(phi_owned_.begin(), phi_owned_.end(), 0.0);
-  st.solve = solver_->solve(pressure_rhs(layout_, f_, dt), phi_owned_);
+  const bool vans = !eps_face_[0].empty();
+  st.solve = solver_->solve(pressure_rhs(layout_, f_, dt, vans ? &eps_face_ : nullptr,
+                                         vans && prev_eps_dt_ > 0.0 ? &deps_dt_ : nullptr),
+                            phi_owned_);
   std::size_t i = 0;
   for (std::size_t kk = 0; kk < layout_.local().size(); ++kk)
     for_owned_cells(layout_, static_cast<int>(kk),
@@ -147,7 +199,7 @@ StepStats FlowSolver::step(double dt) {
   fill_velocity_ghosts(u_);
   MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, layout_.comm());
   st.change = change;
-  st.divergence = max_divergence(layout_, u_);
+  st.divergence = max_divergence(layout_, u_, vans ? &eps_face_ : nullptr);
   limits_ = limits(); // of the new velocity: the next step's stable_dt() and scheme choice
   for (ImmersedBody& b : bodies_) b.advance(dt);
   time_ += dt;

@@ -60,6 +60,14 @@ public:
   // The body force per mass on the faces that the following steps add to the momentum (the
   // particles' reaction in a coupled run): zero until set; owned faces count, ghosts not.
   VelocityParts& body_force();
+  // A coupled run's fluid fraction eps (cell centres, ghosts filled), `dt` after the last
+  // call's (0: the first): from now on the projection makes div(eps u) = -d eps/dt (the
+  // volume-averaged continuity; d eps/dt over the last interval), with the pressure equation
+  // -div(eps grad phi) reassembled for these eps. The momentum step keeps the clear fluid's
+  // form (see coupling/fluid_coupling.hpp).
+  void set_fluid_fraction(const std::vector<PatchArray>& eps, double dt);
+  // eps on the faces (empty before set_fluid_fraction).
+  const VelocityParts& face_fluid_fraction() const { return eps_face_; }
   const FaceHalos& face_halos() const { return face_halo_; }
   const FluidHalo& centre_halo() const { return *centre_halo_; }
   std::string solver_method() const { return solver_->method(); }
@@ -79,6 +87,10 @@ private:
   std::vector<ImmersedBody> bodies_;
   std::vector<BodyLoad> loads_;
   VelocityParts u_, f_, rate_, body_;
+  std::vector<PatchArray> number_;        // global cell numbers, ghosts filled
+  std::vector<PatchArray> eps_, deps_dt_; // fluid fraction and its rate (coupled runs)
+  VelocityParts eps_face_;
+  double prev_eps_dt_ = 0.0;
   double prev_dt_ = 0.0;
   long ab2_steps_ = 0;
   struct Limits {

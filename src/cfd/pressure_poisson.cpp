@@ -33,7 +33,8 @@ std::vector<PatchArray> cell_numbers(const FluidLayout& layout, const FluidHalo&
 }
 
 std::vector<MatrixEntry> pressure_matrix(const FluidLayout& layout, const Boundaries& bc,
-                                         const std::vector<PatchArray>& number) {
+                                         const std::vector<PatchArray>& number,
+                                         const VelocityParts* weight) {
   const FluidGrid& g = layout.grid();
   std::vector<MatrixEntry> out;
   for (std::size_t kk = 0; kk < layout.local().size(); ++kk) {
@@ -45,7 +46,10 @@ std::vector<MatrixEntry> pressure_matrix(const FluidLayout& layout, const Bounda
         for (int s = -1; s <= 1; s += 2) {
           const std::array<int, 3> y = shifted(x, a, s);
           const bool outside = !g.periodic(a) && (y[a] < 0 || y[a] >= g.cells(a));
-          const double coef = face_area(g, x, a) / std::fabs(g.centre(a, y[a]) - g.centre(a, x[a]));
+          // The face between x and y: x's low face (s = -1) or its high face, y's low one.
+          const double w = weight ? (*weight)[a][k].at(s > 0 ? y : x) : 1.0;
+          const double coef =
+              w * face_area(g, x, a) / std::fabs(g.centre(a, y[a]) - g.centre(a, x[a]));
           if (outside) {
             // p = 0 on the face: the mirrored ghost holds -p.
             if (bc.side[a][s > 0 ? 1 : 0].kind == SideKind::Outflow) diag += 2.0 * coef;
@@ -60,7 +64,9 @@ std::vector<MatrixEntry> pressure_matrix(const FluidLayout& layout, const Bounda
   return out;
 }
 
-std::vector<double> pressure_rhs(const FluidLayout& layout, const VelocityParts& f, double dt) {
+std::vector<double> pressure_rhs(const FluidLayout& layout, const VelocityParts& f, double dt,
+                                 const VelocityParts* weight,
+                                 const std::vector<PatchArray>* source) {
   const FluidGrid& g = layout.grid();
   std::vector<double> b;
   b.reserve(layout.owned_cells());
@@ -68,8 +74,14 @@ std::vector<double> pressure_rhs(const FluidLayout& layout, const VelocityParts&
     const int k = static_cast<int>(kk);
     for_owned_cells(layout, k, [&](const std::array<int, 3>& x) {
       double net = 0.0;
-      for (int a = 0; a < g.dims(); ++a)
-        net += face_area(g, x, a) * (f[a][k].at(shifted(x, a, 1)) - f[a][k].at(x));
+      for (int a = 0; a < g.dims(); ++a) {
+        const std::array<int, 3> hi = shifted(x, a, 1);
+        const double whi = weight ? (*weight)[a][k].at(hi) : 1.0;
+        const double wlo = weight ? (*weight)[a][k].at(x) : 1.0;
+        net += face_area(g, x, a) * (whi * f[a][k].at(hi) - wlo * f[a][k].at(x));
+      }
+      if (source)
+        net += (*source)[k].at(x) * g.width(0, x[0]) * g.width(1, x[1]) * g.width(2, x[2]);
       b.push_back(-net / dt);
     });
   }
@@ -106,7 +118,8 @@ double correct_velocity(const FluidLayout& layout, const Boundaries& bc, const V
   return change;
 }
 
-double max_divergence(const FluidLayout& layout, const VelocityParts& u) {
+double max_divergence(const FluidLayout& layout, const VelocityParts& u,
+                      const VelocityParts* weight) {
   const FluidGrid& g = layout.grid();
   double worst = 0.0;
   for (std::size_t kk = 0; kk < layout.local().size(); ++kk) {
@@ -115,7 +128,10 @@ double max_divergence(const FluidLayout& layout, const VelocityParts& u) {
       double net = 0.0, area = 0.0;
       for (int a = 0; a < g.dims(); ++a) {
         const double A = face_area(g, x, a);
-        net += A * (u[a][k].at(shifted(x, a, 1)) - u[a][k].at(x));
+        const std::array<int, 3> hi = shifted(x, a, 1);
+        const double whi = weight ? (*weight)[a][k].at(hi) : 1.0;
+        const double wlo = weight ? (*weight)[a][k].at(x) : 1.0;
+        net += A * (whi * u[a][k].at(hi) - wlo * u[a][k].at(x));
         area = std::max(area, A);
       }
       worst = std::max(worst, std::fabs(net) / area);

@@ -20,7 +20,7 @@ cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
                               const config::Config& cfg) {
   const std::string where = cfg.where("grid", "lo");
   const dem::Domain& dom = solver.domain();
-  double h = 0.0;
+  double h = 1e300;
   for (int a = 0; a < 3; ++a) {
     const double lo = cfd::comp(dom.lo, a), hi = cfd::comp(dom.hi, a);
     const double tol = 1e-9 * (hi - lo);
@@ -40,9 +40,9 @@ cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
         throw CollectiveInputError(cfg.where("grid", std::string("grading_") + "xyz"[a]) +
                                    ": coupled runs need a uniform fluid grid (axis " +
                                    std::string(1, "xyz"[a]) + " is graded)");
-    h = std::max(h, mean);
+    h = std::min(h, mean);
   }
-  // Blocks as many (widest) cells wide as the fluid's ghost layers (a patch holds at least
+  // Blocks as many (narrowest) cells wide as the fluid's ghost layers (a patch holds at least
   // that many cells), or as wide as the neighbour cut-off needs.
   const int cells_per_block = std::max(1, std::max({grid.ghost(0), grid.ghost(1), grid.ghost(2)}));
   solver.fix_blocks(cells_per_block * h * (1.0 - 1e-9));
@@ -57,7 +57,8 @@ cfd::PatchPlan shared_patches(const cfd::FluidGrid& grid, dem::Solver& solver,
         throw CollectiveInputError(
             where + ": the particles' blocks (" + num(nb) + " along " + std::string(1, "xyz"[a]) +
             ") do not fall on the fluid's cell faces (" + num(grid.cells(a)) +
-            " cells): give every axis the same cell width, with an even cell count (blocks are "
+            " cells): give the axes (nearly) the same cell width, with even cell counts (blocks "
+            "are "
             "two cells wide)");
     }
   }

@@ -52,11 +52,15 @@ config::Schema make_schema() {
   auto& c = s.section("coupling");
   c.help = "The particle-fluid exchange (src/coupling/fluid_coupling.hpp states the model).";
   c.keys = {
-      config::choice("drag", {"di_felice", "schiller_naumann"}, "di_felice",
+      config::choice("drag", {"di_felice", "gidaspow", "schiller_naumann"}, "di_felice",
                      "Drag law: di_felice (Di Felice 1994: a sphere among others, the local fluid "
-                     "fraction) or schiller_naumann (a single sphere in clear fluid)."),
+                     "fraction), gidaspow (Ergun below a fluid fraction of 0.8, Wen & Yu above) "
+                     "or schiller_naumann (a single sphere in clear fluid)."),
       key("two_way", Type::Bool, Dim::None, "on",
           "Whether the fluid feels the drag's reaction (off: the particles only feel the fluid)."),
+      key("volume_averaged", Type::Bool, Dim::None, "on",
+          "Whether the fluid's continuity and the reaction carry the fluid fraction (off: a "
+          "clear fluid, the dilute limit; the drag law sees the fraction either way)."),
       key("dem_steps", Type::Integer, Dim::None, "0",
           "DEM steps per fluid step (0: from interval).", 0, 1e9),
       real_key("interval", Dim::Time, "0",
@@ -156,11 +160,14 @@ void check_cell_size(const config::Config& cfg, const cfd::FluidGrid& grid,
 
 CouplingSettings read_settings(const config::Config& cfg, const cfd::FlowCase& fc) {
   CouplingSettings s;
-  s.drag = cfg.string("coupling", "drag") == "schiller_naumann" ? DragLaw::SchillerNaumann
-                                                                : DragLaw::DiFelice;
+  const std::string& law = cfg.string("coupling", "drag");
+  s.drag = law == "schiller_naumann" ? DragLaw::SchillerNaumann
+           : law == "gidaspow"       ? DragLaw::Gidaspow
+                                     : DragLaw::DiFelice;
   s.density = fc.density;
   s.viscosity = fc.settings.momentum.nu * fc.density;
   s.two_way = cfg.boolean("coupling", "two_way");
+  s.volume_averaged = cfg.boolean("coupling", "volume_averaged");
   s.min_fluid_fraction = cfg.real("coupling", "min_fluid_fraction");
   return s;
 }
@@ -227,20 +234,26 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                 grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(), per_fluid,
                 fluid_dt, cfg.string("coupling", "drag").c_str(),
                 coupling.settings().two_way ? "two-way" : "one-way (no reaction on the fluid)");
+  // Probe points [point.NAME]: their pressure (Pa) in every row.
+  std::vector<Vec3> probes;
+  std::vector<io::Column> columns{{"time", "s"},
+                                  {"drag_x", "N"},
+                                  {"drag_y", "N"},
+                                  {"drag_z", "N"},
+                                  {"pressure_force_z", "N"},
+                                  {"particle_velocity_x", "m/s"},
+                                  {"particle_velocity_y", "m/s"},
+                                  {"particle_velocity_z", "m/s"},
+                                  {"max_solid_fraction", ""},
+                                  {"max_drag_rate", "1/s"},
+                                  {"fluid_kinetic_energy", "m^5/s^2"},
+                                  {"pressure_iterations", ""}};
+  for (const cfd::ProbePoint& q : fc.points) {
+    probes.push_back(q.at);
+    columns.push_back({"p_" + q.name, "Pa"});
+  }
   std::unique_ptr<io::TimeSeriesWriter> series;
-  if (root)
-    series = std::make_unique<io::TimeSeriesWriter>(
-        dir.root() / "coupling.csv", std::vector<io::Column>{{"time", "s"},
-                                                             {"drag_x", "N"},
-                                                             {"drag_y", "N"},
-                                                             {"drag_z", "N"},
-                                                             {"pressure_force_z", "N"},
-                                                             {"particle_velocity_x", "m/s"},
-                                                             {"particle_velocity_y", "m/s"},
-                                                             {"particle_velocity_z", "m/s"},
-                                                             {"max_solid_fraction", ""},
-                                                             {"fluid_kinetic_energy", "m^5/s^2"},
-                                                             {"pressure_iterations", ""}});
+  if (root) series = std::make_unique<io::TimeSeriesWriter>(dir.root() / "coupling.csv", columns);
   cfd::FieldSeries fields{flow, dir, fc.density, {}, {}};
   const double field_every = fc.field_interval;
   double next_field = field_every > 0.0 ? field_every : 1e300;
@@ -268,10 +281,23 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     coupling.reduce(ctx.comm);
     const Vec3 vp = mean_velocity(solver);
     const double ke = flow.kinetic_energy();
+    const auto at_probes = cfd::sample_points(flow, probes); // collective
     if (series) {
       const Vec3 d = coupling.drag_force();
-      series->append({solver.time, d.x, d.y, d.z, coupling.pressure_force().z, vp.x, vp.y, vp.z,
-                      coupling.max_solid_fraction(), ke, static_cast<double>(st.solve.iterations)});
+      std::vector<double> row{solver.time,
+                              d.x,
+                              d.y,
+                              d.z,
+                              coupling.pressure_force().z,
+                              vp.x,
+                              vp.y,
+                              vp.z,
+                              coupling.max_solid_fraction(),
+                              coupling.max_drag_rate(),
+                              ke,
+                              static_cast<double>(st.solve.iterations)};
+      for (const auto& v : at_probes) row.push_back(fc.density * v[3]);
+      series->append(row);
     }
     if (flow.time() >= next_field * (1.0 - 1e-12)) {
       fields.write();

@@ -1,4 +1,5 @@
-// Fluid drag on a particle: Schiller–Naumann (a single sphere) and Di Felice (a sphere in a bed).
+// Fluid drag on a particle: Schiller–Naumann (a single sphere), Di Felice and Gidaspow (a sphere in
+// a bed).
 #pragma once
 
 #include "core/hd.hpp"
@@ -49,6 +50,28 @@ PSTAC_HD Vec3 di_felice_force(const Vec3& slip, double d, double rho_f, double m
   const double re = particle_reynolds(rho_f, mu, d, s, eps);
   const double root = 0.63 * std::sqrt(re) + 4.8;
   return slip * (0.125 * dem::kPi * mu * d * std::pow(eps, 1.0 - di_felice_chi(re)) * root * root);
+}
+
+// Gidaspow (1994): Ergun's equation below a fluid fraction of 0.8 and Wen & Yu's correlation
+// above (the two do not meet: the law jumps at 0.8, as published). The momentum exchange
+// coefficient per mixture volume beta, f = beta (u - v), on one sphere F = beta V_p / (1 - eps)
+// (u - v) (each sphere's share of the solids). In model A a uniform bed then holds Ergun's
+// pressure gradient exactly: eps grad p = beta U / eps for the superficial velocity U.
+PSTAC_HD Vec3 gidaspow_force(const Vec3& slip, double d, double rho_f, double mu, double eps) {
+  const double s = std::sqrt(dot(slip, slip));
+  const double solid = 1.0 - eps;
+  double beta_v; // beta V_p / (1 - eps)
+  const double vp = dem::kPi * d * d * d / 6.0;
+  if (eps < 0.8) {
+    beta_v = (150.0 * solid * mu / (eps * d * d) + 1.75 * rho_f * s / d) * vp;
+  } else {
+    // (3/4) C_D eps rho |slip| / d eps^-2.65 V_p, with C_D Re = 24 (1 + 0.15 Re^0.687):
+    // finite as the slip vanishes.
+    const double re = particle_reynolds(rho_f, mu, d, s, eps);
+    const double cd_re = re < 1000.0 ? 24.0 * (1.0 + 0.15 * std::pow(re, 0.687)) : 0.44 * re;
+    beta_v = 0.75 * cd_re * mu / (d * d) * std::pow(eps, -2.65) * vp;
+  }
+  return slip * beta_v;
 }
 
 } // namespace pstac::coupling

@@ -46,6 +46,7 @@ FluidCoupling::FluidCoupling(cfd::FlowSolver& flow, const CouplingSettings& sett
   if (layout.grid().dims() != 3)
     throw InputError("the particle-fluid coupling needs a 3D fluid grid ([grid] dims = 3)");
   solid_ = zero_parts(layout, Loc::Centre);
+  drag_coef_ = solid_;
   for (int c = 0; c < 3; ++c) {
     grad_p_[c] = zero_parts(layout, static_cast<Loc>(c));
     impulse_[c] = zero_parts(layout, static_cast<Loc>(c));
@@ -77,12 +78,15 @@ void FluidCoupling::add_forces(dem::ParticleStore& p, const std::vector<std::int
     } else {
       const double eps = std::clamp(1.0 - gather(layout, solid_, x, Loc::Centre),
                                     settings_.min_fluid_fraction, 1.0);
-      drag = di_felice_force(slip, d, rho, mu, eps);
+      drag = settings_.drag == DragLaw::DiFelice ? di_felice_force(slip, d, rho, mu, eps)
+                                                 : gidaspow_force(slip, d, rho, mu, eps);
     }
     const Vec3 fp = grad * (-volume * rho); // -V grad p, p = rho * kinematic pressure
     p.f[i] += drag + fp;
     drag_ += drag;
     pressure_ += fp;
+    const double slip_speed = norm(slip);
+    if (slip_speed > 0.0) deposit(layout, drag_coef_, x, norm(drag) / slip_speed * dt, Loc::Centre);
     if (settings_.two_way) {
       // The reaction -drag per fluid mass, as an impulse over this step (momentum kept: the
       // fluid receives exactly what the particles took, walls' faces aside).
@@ -112,11 +116,29 @@ void FluidCoupling::update_fields(const dem::ParticleStore& p,
   }
   solid_ = coupling::solid_fraction(layout, flow_.centre_halo(), x, volume);
   flow_.centre_halo().exchange(solid_);
+  if (settings_.volume_averaged) {
+    std::vector<PatchArray> eps = solid_;
+    for (PatchArray& e : eps)
+      for (double& v : e.values()) v = std::max(settings_.min_fluid_fraction, 1.0 - v);
+    flow_.set_fluid_fraction(eps, impulse_time_);
+  }
   double m = 0.0;
   for (std::size_t k = 0; k < solid_.size(); ++k)
     cfd::for_owned_cells(layout, static_cast<int>(k),
                          [&](const std::array<int, 3>& c) { m = std::max(m, solid_[k].at(c)); });
   MPI_Allreduce(&m, &max_solid_, 1, MPI_DOUBLE, MPI_MAX, layout.comm());
+  flow_.centre_halo().accumulate(drag_coef_);
+  double rate = 0.0;
+  if (impulse_time_ > 0.0)
+    for (std::size_t k = 0; k < drag_coef_.size(); ++k)
+      cfd::for_owned_cells(layout, static_cast<int>(k), [&](const std::array<int, 3>& c) {
+        const double eps = std::max(settings_.min_fluid_fraction, 1.0 - solid_[k].at(c));
+        const double vol = g.width(0, c[0]) * g.width(1, c[1]) * g.width(2, c[2]);
+        rate =
+            std::max(rate, drag_coef_[k].at(c) / (impulse_time_ * eps * settings_.density * vol));
+      });
+  for (PatchArray& a : drag_coef_) std::fill(a.values().begin(), a.values().end(), 0.0);
+  MPI_Allreduce(&rate, &max_rate_, 1, MPI_DOUBLE, MPI_MAX, layout.comm());
 
   // The reaction: impulses summed into their owners, over each face's control volume (it
   // spans the centres on either side along the face's axis) and the time they gathered over.
@@ -130,7 +152,9 @@ void FluidCoupling::update_fields(const dem::ParticleStore& p,
         cfd::for_interior_faces(layout, k, c, [&](const std::array<int, 3>& f) {
           double cv = 1.0;
           for (int a = 0; a < 3; ++a) cv *= a == c ? g.centre_gap(a, f[a]) : g.width(a, f[a]);
-          body[c][kk].at(f) = impulse_[c][kk].at(f) / (cv * impulse_time_);
+          const double eps =
+              settings_.volume_averaged ? flow_.face_fluid_fraction()[c][kk].at(f) : 1.0;
+          body[c][kk].at(f) = impulse_[c][kk].at(f) / (cv * impulse_time_ * eps);
         });
       std::fill(impulse_[c][kk].values().begin(), impulse_[c][kk].values().end(), 0.0);
     }

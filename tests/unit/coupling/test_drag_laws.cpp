@@ -68,3 +68,28 @@ TEST_CASE("Di Felice drag is Dallavalle's in a clear fluid and larger in a bed")
     last = f;
   }
 }
+
+TEST_CASE("Gidaspow drag holds Ergun's pressure gradient in a uniform bed, Wen-Yu above 0.8") {
+  // A bed of fluid fraction eps at superficial velocity U: the particles' drag per mixture
+  // volume over eps (model A's eps grad p = f) is Ergun's gradient.
+  const double vp = dem::kPi * d * d * d / 6.0;
+  for (double eps : {0.36, 0.45, 0.6, 0.79}) {
+    for (double U : {1e-4, 1e-2, 0.1}) {
+      const double slip = U / eps; // interstitial
+      const double n = (1.0 - eps) / vp;
+      const double grad = n * gidaspow_force({0, 0, slip}, d, rho, mu, eps).z / eps;
+      const double ergun = 150.0 * mu * U * std::pow(1.0 - eps, 2) / (std::pow(eps, 3) * d * d) +
+                           1.75 * rho * U * U * (1.0 - eps) / (std::pow(eps, 3) * d);
+      INFO("eps " << eps << ", U " << U);
+      REQUIRE(grad == Approx(ergun).epsilon(1e-12));
+    }
+  }
+  // Above 0.8, Wen and Yu: (3/4) C_D eps (1 - eps) rho |slip| / d eps^-2.65 per volume with
+  // Schiller-Naumann's C_D at Re = rho eps |slip| d / mu.
+  const double eps = 0.9, u = speed_for(5.0);
+  const double re = rho * eps * u * d / mu;
+  const double beta = 0.75 * 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)) * eps * (1.0 - eps) *
+                      rho * u / d * std::pow(eps, -2.65);
+  REQUIRE(gidaspow_force({u, 0, 0}, d, rho, mu, eps).x ==
+          Approx(beta * vp / (1.0 - eps) * u).epsilon(1e-12));
+}
