@@ -339,15 +339,24 @@ void DeviceDem::Impl::run(long steps) {
     // Mesh candidates follow the particles' skin/2 also with interval rebuilds (as the
     // CPU's MeshSearch does), so the displacement check stays on where meshes are.
     const bool check = !settings.interval_rebuild || !meshes.empty();
+    const bool timed_batch = time_kernels && batches++ % 16 == 0;
     for (int b = 0; b < batch; ++b) {
+      // A step in the middle of the batch: by then the host launches ahead of the device, so
+      // the events time the kernels, not the launches.
+      timing_step = timed_batch && b == batch / 2;
+      mark(0);
       kick_drift(b, check);
+      mark(1);
       if (walls_move) launch_move_walls(wview(), sp, flags_dev.data(), b, stream);
       // A mesh that moved skin/2 always triggers a rebuild (also with interval rebuilds:
       // its candidates would be incomplete).
       move_meshes(b, true);
+      mark(2);
       if (rebuild_due && b == batch - 1) break;
       forces(b, true, done + b + 1 == steps);
+      timing_step = false;
     }
+    timing_step = false;
     t0 = Clock::now();
     stats.launch_s += seconds(t1, t0);
     // Every step launched after one that exceeded skin/2 returned at once: nothing is pending
@@ -355,6 +364,15 @@ void DeviceDem::Impl::run(long steps) {
     read_flags();
     t1 = Clock::now();
     stats.wait_s += seconds(t0, t1);
+    if (timed_batch && timed_marks == 5) { // the batch is done: its events have completed
+      for (int i = 0; i < 4; ++i) {
+        float ms = 0.0f;
+        PSTAC_CUDA_CHECK(cudaEventElapsedTime(&ms, step_events[i], step_events[i + 1]));
+        stats.kernel_s[i] += 1e-3 * ms;
+      }
+      ++stats.timed_steps;
+    }
+    timed_marks = 0;
     const int exceeded = flags_host->exceeded_step;
     if (exceeded < batch || rebuild_due) {
       // Steps before `last` are complete; step `last` has kicked and drifted only.
@@ -417,9 +435,14 @@ DeviceDem::DeviceDem(const dem::Domain& domain, const std::vector<dem::PairParam
   m.flags_dev.resize(1);
   PSTAC_CUDA_CHECK(cudaMemset(m.flags_dev.data(), 0, sizeof(DeviceFlags)));
   PSTAC_CUDA_CHECK(cudaMallocHost(&m.flags_host, sizeof(DeviceFlags)));
+  m.time_kernels = std::getenv("PSTAC_CUDA_KERNEL_TIMING") != nullptr;
+  if (m.time_kernels)
+    for (cudaEvent_t& e : m.step_events) PSTAC_CUDA_CHECK(cudaEventCreate(&e));
 }
 
 DeviceDem::~DeviceDem() {
+  for (cudaEvent_t e : impl_->step_events)
+    if (e) cudaEventDestroy(e);
   if (impl_->flags_host) cudaFreeHost(impl_->flags_host);
   if (impl_->stream) cudaStreamDestroy(impl_->stream);
 }

@@ -36,6 +36,11 @@ struct DeviceStats {
   // Host wall time of run()'s phases (s): the meshes' poses for each batch (host work the
   // device waits for), launching a batch's kernels, waiting for the batch to finish, rebuilds.
   double mesh_state_s = 0.0, launch_s = 0.0, wait_s = 0.0, rebuild_s = 0.0;
+  // With PSTAC_CUDA_KERNEL_TIMING set: the device time (CUDA events) of the middle step of
+  // every 16th batch, per phase: kick-drift, mesh motion (walls and meshes moved, normals),
+  // pair and wall forces, mesh forces; summed over `timed_steps` steps.
+  long timed_steps = 0;
+  double kernel_s[4] = {0.0, 0.0, 0.0, 0.0};
 };
 
 // The same velocity-Verlet step as dem::Solver, for one rank that owns every particle:

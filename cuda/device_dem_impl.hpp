@@ -102,6 +102,16 @@ struct DeviceDem::Impl {
   int n = 0, ghosts = 0;
   double rmax = 0.0;
   cudaStream_t stream = nullptr;
+  // Kernel timing (DeviceStats::kernel_s): events before and after each phase of one step.
+  bool time_kernels = false;
+  bool timing_step = false; // the step being launched records its phases
+  int timed_marks = 0;      // events recorded for it
+  cudaEvent_t step_events[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
+  void mark(int i) {
+    if (!timing_step) return;
+    PSTAC_CUDA_CHECK(cudaEventRecord(step_events[i], stream));
+    timed_marks = i + 1;
+  }
 
   DeviceBuffer<std::int64_t> gid, gid_old;
   DeviceBuffer<Vec3> x, v, w, f, t, x_build;
@@ -157,6 +167,7 @@ struct DeviceDem::Impl {
   DeviceBuffer<Vec3> halo_packed;
   std::vector<Vec3> halo_host;
   long since_build = 0;
+  long batches = 0; // batches launched by run() (every 16th is timed with PSTAC_CUDA_KERNEL_TIMING)
 
   ParticleView pview(int owned) {
     ParticleView p;
@@ -278,11 +289,13 @@ struct DeviceDem::Impl {
   void forces(int step, bool of_step, bool wall_out) {
     if (wall_out && n_walls > 0) wall_force.resize(static_cast<std::size_t>(n_walls) * n);
     launch_forces(pview(n), list.view(), wview(), sp, flags_dev.data(), step, wall_out, stream);
+    mark(3);
     if (!meshes.empty()) {
       launch_mesh_forces(pview(n), mview(), mesh_states.data() + step * meshes.size(),
                          pairs_dev.data(), sp, flags_dev.data(), step, wall_out, stream);
       if (wall_out) loads_valid = true;
     }
+    mark(4);
     kick_pending = of_step;
   }
 

@@ -113,6 +113,16 @@ public:
             {"wait", st.wait_s},
             {"rebuild", st.rebuild_s}};
   }
+  std::vector<std::pair<std::string, double>> kernel_us_per_step() const override {
+    const cuda::DeviceStats st = dev_.stats();
+    if (st.timed_steps == 0) return {};
+    const double per = 1e6 / static_cast<double>(st.timed_steps);
+    return {{"kick_drift", st.kernel_s[0] * per},
+            {"mesh_motion", st.kernel_s[1] * per},
+            {"pair_forces", st.kernel_s[2] * per},
+            {"mesh_forces", st.kernel_s[3] * per},
+            {"timed_steps", static_cast<double>(st.timed_steps)}};
+  }
 
 private:
   // The solver's owned particles (not the ghosts: periodic images) with their springs.

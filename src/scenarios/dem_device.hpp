@@ -33,6 +33,8 @@ public:
   virtual long host_steps() const = 0;
   // Host wall time of the stepping's phases (name, seconds) where the backend measures them.
   virtual std::vector<std::pair<std::string, double>> phase_seconds() const { return {}; }
+  // Device time per step of each kernel phase (microseconds; sampled steps), when measured.
+  virtual std::vector<std::pair<std::string, double>> kernel_us_per_step() const { return {}; }
   // Gives the run's state back to the solver (for post-processing and the checkpoint).
   // Default: the particles without contact history (Solver::adopt_particles).
   virtual void hand_back(dem::Solver& solver) { solver.adopt_particles(particles(), lost()); }

@@ -177,6 +177,8 @@ void summarise_run(io::Summary& summary, const config::Config& cfg, const DemSet
     summary.set("device.host_steps", state.device()->host_steps());
     for (const auto& [phase, s] : state.device()->phase_seconds())
       summary.set("device.phase_seconds." + phase, s);
+    for (const auto& [phase, us] : state.device()->kernel_us_per_step())
+      summary.set("device.kernel_us_per_step." + phase, us);
   }
   summarise_decomposition(summary, solver, comm);
   const auto e = state.energies();
