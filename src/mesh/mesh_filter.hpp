@@ -123,13 +123,37 @@ PSTAC_HD bool is_local_minimum(const MeshView& m, const Vec3& x, int tri, const 
   return incident_agree(m, fan, n, tri, cp.point, x);
 }
 
+// Candidate triangle t's nearest point to x when it lies within `radius`, and the feature it
+// lies on (not yet checked for being a local minimum). A triangle is no nearer than its
+// plane: most candidates under a particle (a fine substrate) are rejected by one dot product
+// before the closest-point search.
+PSTAC_HD bool triangle_in_reach(const MeshView& m, const Vec3& x, double radius, int t,
+                                TriangleClosest& cp, MeshFeature& feat) {
+  if (!(fabs(dot(x - m.vertices[m.triangles[3 * t]], m.normals[t])) < radius)) return false;
+  cp = closest_on(m, t, x);
+  if (!(cp.distance < radius)) return false;
+  feat = feature_of(m, t, cp.region);
+  return true;
+}
+
+// Appends c to out unless a kept contact has its feature or a point within sqrt(tol2) of it.
+template <class Out>
+PSTAC_HD void keep_unless_duplicate(Out& out, const MeshContact& c, double tol2) {
+  for (int j = 0; j < out.size(); ++j)
+    if (feature_key(out[j].feature) == feature_key(c.feature) ||
+        norm2(out[j].point - c.point) <= tol2)
+      return;
+  out.push(c);
+}
+
 // Contacts of the sphere (centre, radius) with the candidate triangles cand[0, n), which must
 // be sorted ascending without repeats and hold every triangle within `radius` of the centre
 // (triangles incident to a touched edge or vertex are looked up in the mesh, so the result
 // does not depend on which other triangles are candidates). Kept contacts go to `out`, in the
 // order faces, edges, vertices, each by triangle id. Out provides
 //   int size() const;  const MeshContact& operator[](int) const;  void push(const MeshContact&);
-// (a fixed-capacity Out on the GPU records an overflow in push()).
+// (a fixed-capacity Out on the GPU records an overflow in push()). The GPU runs the same
+// passes with a warp's lanes over the candidates (mesh_forces.cu).
 template <class Out>
 PSTAC_HD void sphere_mesh_contacts_sorted(const MeshView& m, const Vec3& x, double radius,
                                           const int* cand, int n, Out& out) {
@@ -139,23 +163,17 @@ PSTAC_HD void sphere_mesh_contacts_sorted(const MeshView& m, const Vec3& x, doub
     if (!wanted[kind]) continue;
     for (int k = 0; k < n; ++k) {
       const int t = cand[k];
-      // A triangle is no nearer than its plane: most candidates under a particle (a fine
-      // substrate) are rejected by this one dot product before the closest-point search.
-      if (!(fabs(dot(x - m.vertices[m.triangles[3 * t]], m.normals[t])) < radius)) continue;
-      const TriangleClosest cp = closest_on(m, t, x);
-      if (!(cp.distance < radius)) continue;
-      const MeshFeature feat = feature_of(m, t, cp.region);
+      TriangleClosest cp;
+      MeshFeature feat;
+      if (!triangle_in_reach(m, x, radius, t, cp, feat)) continue;
       const int fk = static_cast<int>(feat.kind);
       if (fk != kind) {
         wanted[fk] = true;
         continue;
       }
       if (!is_local_minimum(m, x, t, cp, feat)) continue;
-      bool duplicate = false;
-      for (int j = 0; j < out.size() && !duplicate; ++j)
-        duplicate = feature_key(out[j].feature) == feature_key(feat) ||
-                    norm2(out[j].point - cp.point) <= tol2;
-      if (!duplicate) out.push(MeshContact{cp.normal, radius - cp.distance, cp.point, t, feat});
+      keep_unless_duplicate(out, MeshContact{cp.normal, radius - cp.distance, cp.point, t, feat},
+                            tol2);
     }
   }
 }
