@@ -195,6 +195,10 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                                ": coupled runs step the particles on the CPU (the fluid's "
                                "forces are not on the GPU backend yet)");
   setup.backend = "cpu";
+  if (!cfg.string("restart", "from").empty())
+    throw CollectiveInputError(cfg.where("restart", "from") +
+                               ": coupled runs do not restart yet (the fluid's state is not in "
+                               "the checkpoint)");
   if (fc.fixed_dt > 0.0)
     throw CollectiveInputError(cfg.where("cfd", "dt") +
                                ": a coupled run's fluid step is [coupling] dem_steps or interval");
