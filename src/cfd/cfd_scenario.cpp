@@ -61,17 +61,6 @@ struct RunTally {
   double wall = 0.0;
 };
 
-// Every rank reads the same config, so every rank throws the same error: printed once.
-FlowCase read_case_collectively(const config::Config& cfg) {
-  try {
-    return read_flow_case(cfg);
-  } catch (const CollectiveInputError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw CollectiveInputError(e.what());
-  }
-}
-
 void write_run_records(const config::Config& cfg, const scenarios::RunContext& ctx,
                        const io::RunDirectory& dir) {
   io::write_text_atomic(dir.config_ini(), cfg.effective_ini());
@@ -162,7 +151,7 @@ void write_summary(const FlowSolver& flow, const FlowRecord& record, const RunTa
 }
 
 int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  const FlowCase fc = read_case_collectively(cfg);
+  const FlowCase fc = read_flow_case_collectively(cfg);
   ensure_petsc(ctx.command_line);
   int nranks = 1;
   MPI_Comm_size(ctx.comm, &nranks);

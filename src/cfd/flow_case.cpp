@@ -345,4 +345,14 @@ std::vector<ImmersedBody> make_bodies(const FlowCase& fc, const FluidGrid& grid)
   return out;
 }
 
+FlowCase read_flow_case_collectively(const config::Config& cfg) {
+  try {
+    return read_flow_case(cfg);
+  } catch (const CollectiveInputError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw CollectiveInputError(e.what());
+  }
+}
+
 } // namespace pstac::cfd

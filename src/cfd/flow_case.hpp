@@ -62,5 +62,8 @@ void add_flow_schema(config::Schema& schema);
 
 // Reads and checks the fluid sections; InputError names the file, section and key.
 FlowCase read_flow_case(const config::Config& cfg);
+// The same, its InputError made collective (every rank reads the same config and throws the
+// same error: printed once).
+FlowCase read_flow_case_collectively(const config::Config& cfg);
 
 } // namespace pstac::cfd

@@ -91,16 +91,6 @@ const config::Schema& coupled_schema() {
   return schema;
 }
 
-cfd::FlowCase read_case(const config::Config& cfg) {
-  try {
-    return cfd::read_flow_case(cfg);
-  } catch (const CollectiveInputError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw CollectiveInputError(e.what());
-  }
-}
-
 // DEM steps per fluid step from [coupling] dem_steps or interval.
 long dem_steps_per_fluid_step(const config::Config& cfg, double dem_dt) {
   const long n = static_cast<long>(cfg.integer("coupling", "dem_steps"));
@@ -186,7 +176,7 @@ Vec3 mean_velocity(const dem::Solver& solver) {
 }
 
 int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  cfd::FlowCase fc = read_case(cfg);
+  cfd::FlowCase fc = cfd::read_flow_case_collectively(cfg);
   cfd::ensure_petsc(ctx.command_line);
   scenarios::DemSetup setup = scenarios::build_dem(cfg, ctx.comm);
   dem::Solver& solver = *setup.solver;
