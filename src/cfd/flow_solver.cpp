@@ -176,14 +176,17 @@ StepStats FlowSolver::step(double dt) {
   correct_velocity(layout_, bc_, f_, p_, dt, f_);
   for (int c = 0; c < dims; ++c) face_halo_[c]->exchange(f_[c]);
   if (!bodies_.empty()) loads_ = forcing_.apply(bodies_, face_halo_, dt, f_);
-  // The increment starts from zero: the last step's increment is no better a guess, and where
-  // the old pressure already balances the forces (a fluid at rest under gravity) the right-hand
-  // side is round-off, which PETSc measures the old guess's residual against (DIVERGED_DTOL).
-  std::fill(phi_owned_.begin(), phi_owned_.end(), 0.0);
   const bool vans = !eps_face_[0].empty();
-  st.solve = solver_->solve(pressure_rhs(layout_, f_, dt, vans ? &eps_face_ : nullptr,
-                                         vans && prev_eps_dt_ > 0.0 ? &deps_dt_ : nullptr),
-                            phi_owned_);
+  const std::vector<double> rhs = pressure_rhs(layout_, f_, dt, vans ? &eps_face_ : nullptr,
+                                               vans && prev_eps_dt_ > 0.0 ? &deps_dt_ : nullptr);
+  // The last increment is the initial guess. Where the old pressure already balances the
+  // forces (a fluid at rest under gravity) the right-hand side is round-off, and PETSc measures
+  // the guess's residual against it (DIVERGED_DTOL at once): solve again from zero then.
+  st.solve = solver_->solve(rhs, phi_owned_);
+  if (!st.solve.converged && st.solve.reason == "DIVERGED_DTOL") {
+    std::fill(phi_owned_.begin(), phi_owned_.end(), 0.0);
+    st.solve = solver_->solve(rhs, phi_owned_);
+  }
   std::size_t i = 0;
   for (std::size_t kk = 0; kk < layout_.local().size(); ++kk)
     for_owned_cells(layout_, static_cast<int>(kk),
