@@ -78,7 +78,15 @@ void FlowSolver::set_fluid_fraction(const std::vector<PatchArray>& eps, double d
         deps_dt_[k].values()[j] = (eps[k].values()[j] - eps_[k].values()[j]) / dt;
     prev_eps_dt_ = dt;
   }
+  bool unchanged = !eps_.empty();
+  for (std::size_t k = 0; k < eps.size() && unchanged; ++k)
+    unchanged = eps[k].values() == eps_[k].values();
   eps_ = eps;
+  // Unchanged (a fixed bed): the faces' values and the pressure matrix stand (decided on all
+  // ranks together: the solver's set-up below is collective).
+  int same = unchanged ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &same, 1, MPI_INT, MPI_MIN, layout_.comm());
+  if (same) return;
   // On the faces: the mean of the two cells (a wall's face: the cell inside).
   for (int c = 0; c < dims; ++c) {
     for (std::size_t kk = 0; kk < eps_face_[c].size(); ++kk) {
@@ -179,14 +187,7 @@ StepStats FlowSolver::step(double dt) {
   const bool vans = !eps_face_[0].empty();
   const std::vector<double> rhs = pressure_rhs(layout_, f_, dt, vans ? &eps_face_ : nullptr,
                                                vans && prev_eps_dt_ > 0.0 ? &deps_dt_ : nullptr);
-  // The last increment is the initial guess. Where the old pressure already balances the
-  // forces (a fluid at rest under gravity) the right-hand side is round-off, and PETSc measures
-  // the guess's residual against it (DIVERGED_DTOL at once): solve again from zero then.
-  st.solve = solver_->solve(rhs, phi_owned_);
-  if (!st.solve.converged && st.solve.reason == "DIVERGED_DTOL") {
-    std::fill(phi_owned_.begin(), phi_owned_.end(), 0.0);
-    st.solve = solver_->solve(rhs, phi_owned_);
-  }
+  st.solve = solver_->solve(rhs, phi_owned_); // the last increment is the guess
   std::size_t i = 0;
   for (std::size_t kk = 0; kk < layout_.local().size(); ++kk)
     for_owned_cells(layout_, static_cast<int>(kk),

@@ -31,4 +31,19 @@ template <class F> void for_owned_cells(const FluidLayout& layout, int k, F&& fn
       for (x[0] = p.lo[0]; x[0] < p.lo[0] + p.n[0]; ++x[0]) fn(x);
 }
 
+// fn(face, high) for the faces of component c on local patch k that lie on a non-periodic
+// domain side normal to c (high: the upper side).
+template <class F> void for_boundary_faces(const FluidLayout& layout, int k, int c, F&& fn) {
+  const FluidGrid& g = layout.grid();
+  const Patch& p = layout.local_patch(k);
+  for (int h = 0; h < 2; ++h) {
+    if (!layout.on_boundary(k, c, h == 1)) continue;
+    std::array<int, 3> x{};
+    x[c] = h == 1 ? g.cells(c) : 0;
+    const int b = (c + 1) % 3, d = (c + 2) % 3;
+    for (x[d] = p.lo[d]; x[d] < p.lo[d] + p.n[d]; ++x[d])
+      for (x[b] = p.lo[b]; x[b] < p.lo[b] + p.n[b]; ++x[b]) fn(x, h == 1);
+  }
+}
+
 } // namespace pstac::cfd

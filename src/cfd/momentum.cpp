@@ -87,22 +87,10 @@ void tentative_velocity(const FluidLayout& layout, const Boundaries& bc, const M
         prev = rn;
       });
       // Boundary faces of component c (on the sides normal to c).
-      for (int h = 0; h < 2; ++h) {
-        if (!layout.on_boundary(k, c, h == 1)) continue;
-        const Patch& p = layout.local_patch(k);
-        const int ib = h == 1 ? g.cells(c) : 0;
-        const int inside = h == 1 ? ib - 1 : ib + 1;
-        const bool outflow = bc.side[c][h].kind == SideKind::Outflow;
-        std::array<int, 3> x{};
-        x[c] = ib;
-        const int b = (c + 1) % 3, d = (c + 2) % 3;
-        for (x[d] = p.lo[d]; x[d] < p.lo[d] + p.n[d]; ++x[d])
-          for (x[b] = p.lo[b]; x[b] < p.lo[b] + p.n[b]; ++x[b]) {
-            std::array<int, 3> y = x;
-            y[c] = inside;
-            f[c][k].at(x) = outflow ? f[c][k].at(y) : u[c][k].at(x);
-          }
-      }
+      for_boundary_faces(layout, k, c, [&](const std::array<int, 3>& x, bool high) {
+        const bool outflow = bc.side[c][high ? 1 : 0].kind == SideKind::Outflow;
+        f[c][k].at(x) = outflow ? f[c][k].at(shifted(x, c, high ? -1 : 1)) : u[c][k].at(x);
+      });
     }
   }
 }

@@ -102,6 +102,14 @@ SolveStats PressureSolver::solve(const std::vector<double>& b, std::vector<doubl
   check(VecRestoreArray(m.x, &p), "VecRestoreArray");
   if (m.nullspace) check(MatNullSpaceRemove(m.nullspace, m.b), "MatNullSpaceRemove");
   check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  // A right-hand side at round-off (the old pressure already balances the forces: a fluid at
+  // rest under gravity) makes any nonzero guess "diverge" against it: solve again from zero.
+  KSPConvergedReason first;
+  check(KSPGetConvergedReason(m.ksp, &first), "KSPGetConvergedReason");
+  if (first == KSP_DIVERGED_DTOL) {
+    check(VecSet(m.x, 0.0), "VecSet");
+    check(KSPSolve(m.ksp, m.b, m.x), "KSPSolve");
+  }
   if (m.nullspace) check(MatNullSpaceRemove(m.nullspace, m.x), "MatNullSpaceRemove");
   const PetscScalar* q = nullptr;
   check(VecGetArrayRead(m.x, &q), "VecGetArrayRead");

@@ -31,7 +31,8 @@ public:
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
-  // Solves K x = b (b projected onto the range when singular); x is the initial guess in.
+  // Solves K x = b (b projected onto the range when singular); x is the initial guess in (a
+  // guess that fails with DIVERGED_DTOL is dropped and the solve repeated from zero).
   SolveStats solve(const std::vector<double>& b, std::vector<double>& x);
   // "cg + gamg": what the options database chose.
   std::string method() const;

@@ -175,11 +175,15 @@ Vec3 mean_velocity(const dem::Solver& solver) {
   return v[3] > 0 ? Vec3{v[0] / v[3], v[1] / v[3], v[2] / v[3]} : Vec3{};
 }
 
-int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  cfd::FlowCase fc = cfd::read_flow_case_collectively(cfg);
-  cfd::ensure_petsc(ctx.command_line);
-  scenarios::DemSetup setup = scenarios::build_dem(cfg, ctx.comm);
-  dem::Solver& solver = *setup.solver;
+// The [coupling] key that set the fluid step (for messages).
+const char* step_key(const config::Config& cfg) {
+  return cfg.integer("coupling", "dem_steps") > 0 ? "dem_steps" : "interval";
+}
+
+// Phase "check": what a coupled run cannot take, before anything is built or written; the
+// fluid falls with the particles' gravity. Returns the DEM steps per fluid step.
+long check_inputs(const config::Config& cfg, cfd::FlowCase& fc, scenarios::DemSetup& setup) {
+  const dem::Solver& solver = *setup.solver;
   if (setup.backend == "cuda")
     throw CollectiveInputError(cfg.where("simulation", "backend") +
                                ": coupled runs step the particles on the CPU (the fluid's "
@@ -197,86 +201,46 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
     throw CollectiveInputError(cfg.where("fluid", "gravity") +
                                ": in a coupled run the fluid falls with [simulation] gravity");
   fc.settings.momentum.acceleration = g; // the hydrostatic pressure buoys the particles
-  const double dem_dt = solver.settings().dt;
-  const long per_fluid = dem_steps_per_fluid_step(cfg, dem_dt);
-  const double fluid_dt = per_fluid * dem_dt;
-
-  const cfd::FluidGrid grid(fc.axes, fc.dims, fc.periodic, 2, cfg.source_file() + ": [grid]");
-  if (grid.dims() != 3)
+  if (fc.dims != 3)
     throw CollectiveInputError(cfg.where("grid", "dims") + ": coupled runs need a 3D grid");
-  solver.insert_due();
-  check_cell_size(cfg, grid, solver);
-  const cfd::PatchPlan plan = shared_patches(grid, solver, cfg);
-  const cfd::FluidLayout layout(grid, plan.cuts, plan.owner, ctx.comm);
-  cfd::FlowSolver flow(layout, fc.bc, fc.settings);
-  const double limit = flow.stable_dt() / fc.settings.safety;
-  if (fluid_dt > limit)
-    throw CollectiveInputError(cfg.where("coupling", per_fluid > 0 ? "dem_steps" : "interval") +
-                               ": the fluid step " + num(fluid_dt) +
-                               " s is above the fluid's stable limit " + num(limit) +
-                               " s (viscous limit at rest); take fewer DEM steps per fluid step");
-  auto owned_coupling = std::make_unique<FluidCoupling>(flow, read_settings(cfg, fc));
-  FluidCoupling& coupling = *owned_coupling;
-  solver.add_contributor(std::move(owned_coupling));
+  return dem_steps_per_fluid_step(cfg, solver.settings().dt);
+}
 
-  io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
-  const bool root = dir.is_root();
-  const bool talk = root && !ctx.quiet && !ctx.nested;
-  if (talk)
-    std::printf("pstac: coupled: fluid %d x %d x %d cells in %d patches (the particles' blocks), "
-                "one fluid step per %ld DEM steps (%.4g s), drag %s, %s\n",
-                grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(), per_fluid,
-                fluid_dt, cfg.string("coupling", "drag").c_str(),
-                coupling.settings().two_way ? "two-way" : "one-way (no reaction on the fluid)");
-  // Probe points [point.NAME]: their pressure (Pa) in every row.
-  std::vector<Vec3> probes;
-  std::vector<io::Column> columns{{"time", "s"},
-                                  {"drag_x", "N"},
-                                  {"drag_y", "N"},
-                                  {"drag_z", "N"},
-                                  {"pressure_force_z", "N"},
-                                  {"particle_velocity_x", "m/s"},
-                                  {"particle_velocity_y", "m/s"},
-                                  {"particle_velocity_z", "m/s"},
-                                  {"max_solid_fraction", ""},
-                                  {"max_drag_rate", "1/s"},
-                                  {"fluid_kinetic_energy", "m^5/s^2"},
-                                  {"pressure_iterations", ""}};
-  for (const cfd::ProbePoint& q : fc.points) {
-    probes.push_back(q.at);
-    columns.push_back({"p_" + q.name, "Pa"});
+// coupling.csv (rank 0) and the fluid field snapshots.
+class CouplingRecord {
+public:
+  CouplingRecord(const cfd::FlowCase& fc, const cfd::FlowSolver& flow, const io::RunDirectory& dir)
+      : density_(fc.density), fields_{flow, dir, fc.density, {}, {}},
+        field_every_(fc.field_interval),
+        next_field_(fc.field_interval > 0 ? fc.field_interval : 1e300) {
+    std::vector<io::Column> columns{{"time", "s"},
+                                    {"drag_x", "N"},
+                                    {"drag_y", "N"},
+                                    {"drag_z", "N"},
+                                    {"pressure_force_z", "N"},
+                                    {"particle_velocity_x", "m/s"},
+                                    {"particle_velocity_y", "m/s"},
+                                    {"particle_velocity_z", "m/s"},
+                                    {"max_solid_fraction", ""},
+                                    {"max_drag_rate", "1/s"},
+                                    {"fluid_kinetic_energy", "m^5/s^2"},
+                                    {"pressure_iterations", ""}};
+    // Probe points [point.NAME]: their pressure (Pa) in every row.
+    for (const cfd::ProbePoint& q : fc.points) {
+      probes_.push_back(q.at);
+      columns.push_back({"p_" + q.name, "Pa"});
+    }
+    if (dir.is_root())
+      series_ = std::make_unique<io::TimeSeriesWriter>(dir.root() / "coupling.csv", columns);
   }
-  std::unique_ptr<io::TimeSeriesWriter> series;
-  if (root) series = std::make_unique<io::TimeSeriesWriter>(dir.root() / "coupling.csv", columns);
-  cfd::FieldSeries fields{flow, dir, fc.density, {}, {}};
-  const double field_every = fc.field_interval;
-  double next_field = field_every > 0.0 ? field_every : 1e300;
-  long since = 0, fluid_steps = 0, total_its = 0;
-  // The fluid leads: each fluid step, from the particles' fields of its start, is taken before
-  // the DEM steps it spans (the first before the first DEM step, so that the particles start in
-  // the hydrostatic pressure); the drag's reaction of those steps enters the next one.
-  auto advance_fluid = [&] {
-    coupling.update_fields(solver.particles, solver.owned_indices());
-    const double lim = flow.stable_dt() / fc.settings.safety;
-    if (fluid_dt > lim)
-      throw RunError("coupled: at t = " + num(flow.time()) + " s the fluid step " + num(fluid_dt) +
-                     " s exceeds the fluid's stable limit " + num(lim) +
-                     " s: lower [coupling] dem_steps or interval");
-    const cfd::StepStats st = flow.step(fluid_dt);
-    if (!st.solve.converged)
-      throw RunError("coupled: the pressure solve did not converge at fluid step " +
-                     num(flow.steps()) + " (" + st.solve.reason + ")");
-    if (!std::isfinite(st.change))
-      throw RunError("coupled: the fluid velocity is no longer finite at t = " + num(flow.time()) +
-                     " s");
-    coupling.after_fluid_step();
-    ++fluid_steps;
-    total_its += st.solve.iterations;
-    coupling.reduce(ctx.comm);
+
+  // One row after a fluid step, and the fields when due (collective).
+  void after_fluid_step(const dem::Solver& solver, const cfd::FlowSolver& flow,
+                        const FluidCoupling& coupling, int iterations) {
     const Vec3 vp = mean_velocity(solver);
     const double ke = flow.kinetic_energy();
-    const auto at_probes = cfd::sample_points(flow, probes); // collective
-    if (series) {
+    const auto at_probes = cfd::sample_points(flow, probes_);
+    if (series_) {
       const Vec3 d = coupling.drag_force();
       std::vector<double> row{solver.time,
                               d.x,
@@ -289,44 +253,145 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                               coupling.max_solid_fraction(),
                               coupling.max_drag_rate(),
                               ke,
-                              static_cast<double>(st.solve.iterations)};
-      for (const auto& v : at_probes) row.push_back(fc.density * v[3]);
-      series->append(row);
+                              static_cast<double>(iterations)};
+      for (const auto& v : at_probes) row.push_back(density_ * v[3]);
+      series_->append(row);
     }
-    if (flow.time() >= next_field * (1.0 - 1e-12)) {
-      fields.write();
-      next_field += field_every;
+    if (flow.time() >= next_field_ * (1.0 - 1e-12)) {
+      fields_.write();
+      next_field_ += field_every_;
     }
-  };
-  auto after_dem_step = [&] {
-    if (++since < per_fluid) return;
-    since = 0;
-    advance_fluid();
-  };
-  advance_fluid();
-  io::Summary summary;
-  const scenarios::DemRunResult run =
-      scenarios::run_dem(cfg, ctx, setup, dir, summary, after_dem_step);
-  if (fields.times.empty() || fields.times.back() != flow.time()) fields.write();
-  if (series) series->close();
-  summary.set("coupling.fluid_steps", fluid_steps);
+  }
+
+  // The last fields (unless just written) and the series closed (collective).
+  void close(const cfd::FlowSolver& flow) {
+    if (fields_.times.empty() || fields_.times.back() != flow.time()) fields_.write();
+    if (series_) series_->close();
+  }
+
+private:
+  double density_;
+  cfd::FieldSeries fields_;
+  double field_every_, next_field_;
+  std::vector<Vec3> probes_;
+  std::unique_ptr<io::TimeSeriesWriter> series_;
+};
+
+// Phase "fluid step": one fluid step from the particles' fields at its start, checked.
+struct FluidStepper {
+  const config::Config& cfg;
+  const cfd::FlowCase& fc;
+  dem::Solver& solver;
+  cfd::FlowSolver& flow;
+  FluidCoupling& coupling;
+  CouplingRecord& record;
+  double dt;
+  long steps = 0, iterations = 0;
+
+  void operator()() {
+    coupling.update_fields(solver.particles, solver.owned_indices());
+    const double lim = flow.stable_dt() / fc.settings.safety;
+    if (dt > lim)
+      throw RunError("coupled: at t = " + num(flow.time()) + " s the fluid step " + num(dt) +
+                     " s exceeds the fluid's stable limit " + num(lim) + " s: lower [coupling] " +
+                     step_key(cfg));
+    if (coupling.settings().two_way && coupling.max_drag_rate() * dt > 1.0)
+      throw RunError("coupled: at t = " + num(flow.time()) + " s the fluid step " + num(dt) +
+                     " s is longer than the drag relaxation time " +
+                     num(1.0 / coupling.max_drag_rate()) +
+                     " s of the densest cell (the explicit reaction would oscillate): lower "
+                     "[coupling] " +
+                     step_key(cfg));
+    const cfd::StepStats st = flow.step(dt);
+    if (!st.solve.converged)
+      throw RunError("coupled: the pressure solve did not converge at fluid step " +
+                     num(flow.steps()) + " (" + st.solve.reason + ")");
+    if (!std::isfinite(st.change))
+      throw RunError("coupled: the fluid velocity is no longer finite at t = " + num(flow.time()) +
+                     " s");
+    coupling.after_fluid_step();
+    ++steps;
+    iterations += st.solve.iterations;
+    coupling.reduce(solver.comm());
+    record.after_fluid_step(solver, flow, coupling, st.solve.iterations);
+  }
+};
+
+void summarise(io::Summary& summary, const config::Config& cfg, const dem::Solver& solver,
+               const cfd::FluidLayout& layout, const FluidCoupling& coupling,
+               const FluidStepper& fluid, long per_fluid) {
+  summary.set("coupling.fluid_steps", fluid.steps);
   summary.set("coupling.dem_steps_per_fluid_step", per_fluid);
-  summary.set("coupling.fluid_dt_s", fluid_dt);
+  summary.set("coupling.fluid_dt_s", fluid.dt);
   summary.set("coupling.drag_law", cfg.string("coupling", "drag"));
   summary.set("coupling.two_way", coupling.settings().two_way);
   summary.set("coupling.pressure_iterations_mean",
-              fluid_steps > 0 ? static_cast<double>(total_its) / fluid_steps : 0.0);
-  summary.set("coupling.fluid_cells", grid.total_cells());
+              fluid.steps > 0 ? static_cast<double>(fluid.iterations) / fluid.steps : 0.0);
+  summary.set("coupling.fluid_cells", layout.grid().total_cells());
   summary.set("coupling.patches", layout.patch_count());
   const Vec3 vp = mean_velocity(solver);
   summary.set("coupling.final_particle_velocity_m_s", std::vector<double>{vp.x, vp.y, vp.z});
   summary.set("coupling.max_solid_fraction", coupling.max_solid_fraction());
+}
+
+// Phases: check, layout (the particles' blocks become the fluid's patches), fluid set-up, the
+// shared time loop (run_dem, a fluid step every per_fluid DEM steps), summary.
+int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
+  cfd::FlowCase fc = cfd::read_flow_case_collectively(cfg);
+  cfd::ensure_petsc(ctx.command_line);
+  scenarios::DemSetup setup = scenarios::build_dem(cfg, ctx.comm);
+  dem::Solver& solver = *setup.solver;
+  const long per_fluid = check_inputs(cfg, fc, setup);
+  const double fluid_dt = per_fluid * solver.settings().dt;
+
+  const cfd::FluidGrid grid(fc.axes, fc.dims, fc.periodic, 2, cfg.source_file() + ": [grid]");
+  solver.insert_due();
+  check_cell_size(cfg, grid, solver);
+  const cfd::PatchPlan plan = shared_patches(grid, solver, cfg);
+  const cfd::FluidLayout layout(grid, plan.cuts, plan.owner, ctx.comm);
+  cfd::FlowSolver flow(layout, fc.bc, fc.settings);
+  const double limit = flow.stable_dt() / fc.settings.safety;
+  if (fluid_dt > limit)
+    throw CollectiveInputError(cfg.where("coupling", step_key(cfg)) + ": the fluid step " +
+                               num(fluid_dt) + " s is above the fluid's stable limit " +
+                               num(limit) +
+                               " s (viscous limit at rest); take fewer DEM steps per fluid step");
+  auto owned_coupling = std::make_unique<FluidCoupling>(flow, read_settings(cfg, fc));
+  FluidCoupling& coupling = *owned_coupling;
+  solver.add_contributor(std::move(owned_coupling));
+
+  io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
+  const bool root = dir.is_root();
+  if (root && !ctx.quiet && !ctx.nested)
+    std::printf("pstac: coupled: fluid %d x %d x %d cells in %d patches (the particles' blocks), "
+                "one fluid step per %ld DEM steps (%.4g s), drag %s, %s\n",
+                grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(), per_fluid,
+                fluid_dt, cfg.string("coupling", "drag").c_str(),
+                coupling.settings().two_way ? "two-way" : "one-way (no reaction on the fluid)");
+  CouplingRecord record(fc, flow, dir);
+  FluidStepper fluid{cfg, fc, solver, flow, coupling, record, fluid_dt};
+  // The fluid leads: each fluid step, from the particles' fields of its start, is taken before
+  // the DEM steps it spans (the first before the first DEM step, so that the particles start in
+  // the hydrostatic pressure); the drag's reaction of those steps enters the next one.
+  long since = 0;
+  auto after_dem_step = [&] {
+    if (++since < per_fluid) return;
+    since = 0;
+    fluid();
+  };
+  fluid();
+  io::Summary summary;
+  const scenarios::DemRunResult run =
+      scenarios::run_dem(cfg, ctx, setup, dir, summary, after_dem_step);
+  record.close(flow);
+  summarise(summary, cfg, solver, layout, coupling, fluid, per_fluid);
+  const Vec3 vp = mean_velocity(solver);
   if (root) {
     summary.write(dir.summary_json());
     if (!ctx.nested)
       std::printf("pstac: coupled: %ld fluid steps, mean particle velocity (%.4g, %.4g, %.4g) "
                   "m/s at t = %.4g s, %.1f s wall; results in %s\n",
-                  fluid_steps, vp.x, vp.y, vp.z, solver.time, run.wall_seconds, dir.root().c_str());
+                  fluid.steps, vp.x, vp.y, vp.z, solver.time, run.wall_seconds, dir.root().c_str());
   }
   return 0;
 }

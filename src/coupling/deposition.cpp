@@ -16,13 +16,8 @@ using cfd::PatchArray;
 
 namespace {
 
-// The tent's cells and weights along one axis: at most two centres (the kernel is one cell
-// wide), none outside a non-periodic side.
-struct AxisWeights {
-  int first = 0, count = 0;
-  double w[2] = {0.0, 0.0};
-};
-
+// The tent's cells and weights along one axis (AxisWeights): at most two centres (the kernel is
+// one cell wide), none outside a non-periodic side.
 AxisWeights axis_weights(const FluidGrid& g, int a, double x, Loc loc) {
   AxisWeights aw;
   if (a >= g.dims()) { // the one cell of a 2D grid's z axis
@@ -82,11 +77,7 @@ int patch_for(const FluidLayout& layout, const std::array<AxisWeights, 3>& aw) {
   return best;
 }
 
-// The tent's elements around x in the local patch array that holds them all.
-struct Footprint {
-  int k = -1;
-  std::array<AxisWeights, 3> aw;
-};
+} // namespace
 
 Footprint footprint(const FluidLayout& layout, const std::vector<PatchArray>& parts, const Vec3& x,
                     Loc loc) {
@@ -105,6 +96,8 @@ Footprint footprint(const FluidLayout& layout, const std::vector<PatchArray>& pa
   return fp;
 }
 
+namespace {
+
 // fn(element, weight) over the footprint.
 template <class F> void for_footprint(const Footprint& fp, F&& fn) {
   const auto& aw = fp.aw;
@@ -116,20 +109,26 @@ template <class F> void for_footprint(const Footprint& fp, F&& fn) {
 
 } // namespace
 
-void deposit(const FluidLayout& layout, std::vector<PatchArray>& parts, const Vec3& x,
-             double amount, Loc loc) {
-  const Footprint fp = footprint(layout, parts, x, loc);
+void deposit(const Footprint& fp, std::vector<PatchArray>& parts, double amount) {
   PatchArray& f = parts[fp.k];
   for_footprint(fp, [&](int i, int j, int k, double w) { f(i, j, k) += amount * w; });
 }
 
-double gather(const FluidLayout& layout, const std::vector<PatchArray>& parts, const Vec3& x,
-              Loc loc) {
-  const Footprint fp = footprint(layout, parts, x, loc);
+double gather(const Footprint& fp, const std::vector<PatchArray>& parts) {
   const PatchArray& f = parts[fp.k];
   double v = 0.0;
   for_footprint(fp, [&](int i, int j, int k, double w) { v += w * f(i, j, k); });
   return v;
+}
+
+void deposit(const FluidLayout& layout, std::vector<PatchArray>& parts, const Vec3& x,
+             double amount, Loc loc) {
+  deposit(footprint(layout, parts, x, loc), parts, amount);
+}
+
+double gather(const FluidLayout& layout, const std::vector<PatchArray>& parts, const Vec3& x,
+              Loc loc) {
+  return gather(footprint(layout, parts, x, loc), parts);
 }
 
 std::vector<PatchArray> solid_fraction(const FluidLayout& layout, const cfd::FluidHalo& centre_halo,

@@ -5,9 +5,28 @@
 #include "cfd/fluid_layout.hpp"
 #include "core/vec3.hpp"
 
+#include <array>
 #include <vector>
 
 namespace pstac::coupling {
+
+// The tent's elements and weights around a point, per axis, in one local patch array (the
+// patch holding its cell, or the nearest): the same for every field at the same Loc, so a
+// caller spreading or reading several such fields at one point computes it once.
+struct AxisWeights {
+  int first = 0, count = 0;
+  double w[2] = {0.0, 0.0};
+};
+struct Footprint {
+  int k = -1; // local patch
+  std::array<AxisWeights, 3> aw;
+};
+// RunError if x lies too far outside this rank's patches for `parts`' ghosts (any field at
+// `loc`) to hold the footprint.
+Footprint footprint(const cfd::FluidLayout& layout, const std::vector<cfd::PatchArray>& parts,
+                    const Vec3& x, cfd::Loc loc);
+void deposit(const Footprint& fp, std::vector<cfd::PatchArray>& parts, double amount);
+double gather(const Footprint& fp, const std::vector<cfd::PatchArray>& parts);
 
 // Adds `amount` at point x to the cell-centred field `parts` (one array per local patch, made
 // by layout.make_array(k, Loc::Centre)): per axis a tent one local cell width wide around x

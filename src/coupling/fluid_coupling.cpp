@@ -24,20 +24,6 @@ std::vector<PatchArray> zero_parts(const cfd::FluidLayout& layout, Loc loc) {
   return parts;
 }
 
-// fn(face) for the faces of component c on local patch k's non-periodic domain sides.
-template <class F> void for_boundary_faces(const cfd::FluidLayout& layout, int k, int c, F&& fn) {
-  const cfd::FluidGrid& g = layout.grid();
-  const cfd::Patch& p = layout.local_patch(k);
-  for (int h = 0; h < 2; ++h) {
-    if (!layout.on_boundary(k, c, h == 1)) continue;
-    std::array<int, 3> x{};
-    x[c] = h == 1 ? g.cells(c) : 0;
-    const int b = (c + 1) % 3, d = (c + 2) % 3;
-    for (x[d] = p.lo[d]; x[d] < p.lo[d] + p.n[d]; ++x[d])
-      for (x[b] = p.lo[b]; x[b] < p.lo[b] + p.n[b]; ++x[b]) fn(x, h == 1 ? -1 : 1);
-  }
-}
-
 } // namespace
 
 FluidCoupling::FluidCoupling(cfd::FlowSolver& flow, const CouplingSettings& settings)
@@ -65,19 +51,23 @@ void FluidCoupling::add_forces(dem::ParticleStore& p, const std::vector<std::int
     const Vec3 x = p.x[i];
     const double r = p.radius[i];
     const double d = 2.0 * r, volume = 4.0 / 3.0 * dem::kPi * r * r * r;
-    const Vec3 u{gather(layout, flow_.velocity()[0], x, Loc::FaceX),
-                 gather(layout, flow_.velocity()[1], x, Loc::FaceY),
-                 gather(layout, flow_.velocity()[2], x, Loc::FaceZ)};
-    const Vec3 grad{gather(layout, grad_p_[0], x, Loc::FaceX),
-                    gather(layout, grad_p_[1], x, Loc::FaceY),
-                    gather(layout, grad_p_[2], x, Loc::FaceZ)};
+    // The tent around x once per field location: every field at a location shares it.
+    const Footprint at_face[3] = {footprint(layout, grad_p_[0], x, Loc::FaceX),
+                                  footprint(layout, grad_p_[1], x, Loc::FaceY),
+                                  footprint(layout, grad_p_[2], x, Loc::FaceZ)};
+    const Footprint at_centre = footprint(layout, solid_, x, Loc::Centre);
+    Vec3 u, grad;
+    for (int c = 0; c < 3; ++c) {
+      cfd::comp_ref(u, c) = gather(at_face[c], flow_.velocity()[c]);
+      cfd::comp_ref(grad, c) = gather(at_face[c], grad_p_[c]);
+    }
     const Vec3 slip = u - p.v[i];
     Vec3 drag;
     if (settings_.drag == DragLaw::SchillerNaumann) {
       drag = schiller_naumann_force(slip, d, rho, mu);
     } else {
-      const double eps = std::clamp(1.0 - gather(layout, solid_, x, Loc::Centre),
-                                    settings_.min_fluid_fraction, 1.0);
+      const double eps =
+          std::clamp(1.0 - gather(at_centre, solid_), settings_.min_fluid_fraction, 1.0);
       drag = settings_.drag == DragLaw::DiFelice ? di_felice_force(slip, d, rho, mu, eps)
                                                  : gidaspow_force(slip, d, rho, mu, eps);
     }
@@ -86,12 +76,11 @@ void FluidCoupling::add_forces(dem::ParticleStore& p, const std::vector<std::int
     drag_ += drag;
     pressure_ += fp;
     const double slip_speed = norm(slip);
-    if (slip_speed > 0.0) deposit(layout, drag_coef_, x, norm(drag) / slip_speed * dt, Loc::Centre);
+    if (slip_speed > 0.0) deposit(at_centre, drag_coef_, norm(drag) / slip_speed * dt);
     if (settings_.two_way) {
       // The reaction -drag per fluid mass, as an impulse over this step (momentum kept: the
       // fluid receives exactly what the particles took, walls' faces aside).
-      for (int c = 0; c < 3; ++c)
-        deposit(layout, impulse_[c], x, -cfd::comp(drag, c) * dt / rho, static_cast<Loc>(c));
+      for (int c = 0; c < 3; ++c) deposit(at_face[c], impulse_[c], -cfd::comp(drag, c) * dt / rho);
     }
   }
   impulse_time_ += dt;
@@ -175,8 +164,8 @@ void FluidCoupling::after_fluid_step() {
       });
       // A wall's face holds the Neumann condition's zero gradient, not the fluid's (a bed on the
       // floor would lose its buoyancy): it takes the gradient of the face inside.
-      for_boundary_faces(layout, k, c, [&](const std::array<int, 3>& f, int inward) {
-        const std::array<int, 3> in = cfd::shifted(f, c, inward);
+      cfd::for_boundary_faces(layout, k, c, [&](const std::array<int, 3>& f, bool high) {
+        const std::array<int, 3> in = cfd::shifted(f, c, high ? -1 : 1);
         gr.at(f) = (p[kk].at(in) - p[kk].at(cfd::shifted(in, c, -1))) / g.centre_gap(c, in[c]);
       });
     }
