@@ -40,8 +40,10 @@ FluidLayout::FluidLayout(const FluidGrid& grid, const std::array<std::vector<int
         patches_.push_back(p);
       }
   std::int64_t count = 0;
+  local_of_.assign(patches_.size(), -1);
   for (int p = 0; p < patch_count(); ++p)
     if (patches_[p].owner == rank_) {
+      local_of_[p] = static_cast<int>(local_.size());
       local_.push_back(p);
       local_first_.push_back(count);
       const auto& n = patches_[p].n;

@@ -40,6 +40,8 @@ public:
   // The patches this rank owns, in numbering order.
   const std::vector<int>& local() const { return local_; }
   const Patch& local_patch(int k) const { return patches_[local_[k]]; }
+  // Local index of patch p (-1 where another rank owns it).
+  int local_of(int p) const { return local_of_[p]; }
 
   // Index of the patch owning cell index i along axis a (i in [0, cells(a))).
   int patch_along(int a, int i) const;
@@ -68,6 +70,7 @@ private:
   std::array<std::vector<int>, 3> cuts_;
   std::vector<Patch> patches_;
   std::vector<int> local_;
+  std::vector<int> local_of_;             // per patch: its index in local_, or -1
   std::vector<std::int64_t> local_first_; // number of each local patch's first cell
   std::int64_t owned_ = 0, first_ = 0;
 };

@@ -58,8 +58,37 @@ AxisWeights axis_weights(const FluidGrid& g, int a, double x, Loc loc) {
   return aw;
 }
 
+// The nearest local patch by the search below, found directly, or -1 when no patch holding a
+// footprint cell is local. Along each axis the patches holding one of the footprint's cells
+// (at most two) are all one distance d_a from it, every other patch at least d_a + 1; so the
+// patches made of these choices are the nearest, equally near, and the search takes the first
+// local one (lowest index).
+int nearest_holding(const FluidLayout& layout, const std::array<AxisWeights, 3>& aw) {
+  std::array<std::array<int, 2>, 3> along{};
+  std::array<int, 3> n{};
+  for (int a = 0; a < 3; ++a) {
+    for (int c = aw[a].first; c < aw[a].first + aw[a].count; ++c) {
+      if (c < 0 || c >= layout.grid().cells(a)) continue;
+      const int p = layout.patch_along(a, c);
+      if (n[a] == 0 || along[a][n[a] - 1] != p) along[a][n[a]++] = p;
+    }
+    if (n[a] == 0) return -1;
+  }
+  int best = -1;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const int local =
+            layout.local_of(layout.patch_index({along[0][i], along[1][j], along[2][k]}));
+        if (local >= 0 && (best < 0 || local < best)) best = local;
+      }
+  return best;
+}
+
 // Local patch whose array holds the whole footprint: the one owning x's cell, else the nearest.
+// The direct look-up first (the search costs a pass over the rank's patches per particle).
 int patch_for(const FluidLayout& layout, const std::array<AxisWeights, 3>& aw) {
+  if (const int k = nearest_holding(layout, aw); k >= 0) return k;
   int best = -1;
   long best_dist = std::numeric_limits<long>::max();
   for (std::size_t k = 0; k < layout.local().size(); ++k) {
