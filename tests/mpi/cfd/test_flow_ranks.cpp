@@ -25,7 +25,11 @@ std::vector<std::array<double, 4>> run_case(MPI_Comm comm, bool periodic_x) {
   const FluidLayout layout(grid, plan.cuts, plan.owner, comm);
   Boundaries bc;
   bc.side[1][1] = Side{SideKind::Wall, {1.0, 0, 0}, Profile::Uniform};
-  if (periodic_x) bc.side[0] = {Side{SideKind::Periodic}, Side{SideKind::Periodic}};
+  if (periodic_x) {
+    Side p;
+    p.kind = SideKind::Periodic;
+    bc.side[0] = {p, p};
+  }
   FlowSettings fs;
   fs.momentum.nu = 0.01;
   fs.momentum.upwind = 0.1;

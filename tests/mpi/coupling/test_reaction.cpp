@@ -29,7 +29,9 @@ TEST_CASE("the drag's reaction on the fluid is minus the particles' drag impulse
   const PatchPlan plan = standalone_patches(g, nranks, 2);
   const FluidLayout layout(g, plan.cuts, plan.owner, MPI_COMM_WORLD);
   Boundaries bc;
-  for (int a = 0; a < 3; ++a) bc.side[a] = {Side{SideKind::Periodic}, Side{SideKind::Periodic}};
+  Side periodic;
+  periodic.kind = SideKind::Periodic;
+  for (int a = 0; a < 3; ++a) bc.side[a] = {periodic, periodic};
   FlowSettings fs;
   fs.momentum.nu = 1e-5;
   fs.initial_velocity = {2e-3, -1e-3, 5e-4};
