@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pstac::cfd {
 
@@ -37,6 +38,12 @@ FluidGrid::FluidGrid(const std::array<AxisSpec, 3>& axes, int dims,
         face_[a][g + n + k] = f[n] + (f[n] - f[n - k]);
       }
     }
+    const std::vector<double>& fa = face_[a];
+    const double h = (fa.back() - fa.front()) / static_cast<double>(fa.size() - 1);
+    bool uniform = true;
+    for (std::size_t i = 1; i < fa.size() && uniform; ++i)
+      uniform = std::fabs(fa[i] - fa[i - 1] - h) <= 1e-9 * h;
+    if (uniform) inv_width_[a] = 1.0 / h;
   }
 }
 
@@ -50,6 +57,13 @@ int FluidGrid::cell_near(int a, double x) const {
   int lo = -ghost(a), hi = cells(a) + ghost(a);
   if (x <= face(a, lo)) return lo;
   if (x >= face(a, hi)) return hi - 1;
+  if (inv_width_[a] > 0.0) {
+    // A uniform axis: the guess from the width, then the faces decide (as the search would).
+    int i = std::clamp(lo + static_cast<int>((x - face(a, lo)) * inv_width_[a]), lo, hi - 1);
+    while (i > lo && face(a, i) > x) --i;
+    while (i + 1 < hi && face(a, i + 1) <= x) ++i;
+    return i;
+  }
   while (hi - lo > 1) {
     const int mid = (lo + hi) / 2;
     (face(a, mid) <= x ? lo : hi) = mid;

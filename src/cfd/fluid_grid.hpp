@@ -43,6 +43,8 @@ private:
   int g_[3];
   bool periodic_[3];
   std::vector<double> face_[3];
+  // 1 / width where the axis (ghosts included) is uniform, else 0: cell_near's first guess.
+  double inv_width_[3] = {0.0, 0.0, 0.0};
 };
 
 } // namespace pstac::cfd

@@ -36,12 +36,9 @@ FluidHalo::FluidHalo(const FluidLayout& layout, Loc loc) : loc_(loc), comm_(layo
   int nranks = 1;
   MPI_Comm_size(comm_, &nranks);
   const int me = layout.rank();
-  std::vector<int> local_of(layout.patch_count(), -1);
   std::vector<PatchArray> shape;
-  for (std::size_t k = 0; k < layout.local().size(); ++k) {
-    local_of[layout.local()[k]] = static_cast<int>(k);
+  for (std::size_t k = 0; k < layout.local().size(); ++k)
     shape.push_back(layout.make_array(static_cast<int>(k), loc));
-  }
   // What this rank needs from each other rank: (patch, wrapped index), and where it goes.
   std::map<int, std::vector<int>> requests;
   std::map<int, std::vector<std::pair<int, std::size_t>>> arrivals;
@@ -57,7 +54,7 @@ FluidHalo::FluidHalo(const FluidLayout& layout, Loc loc) : loc_(loc), comm_(layo
           const std::size_t dst = s.offset(x[0], x[1], x[2]);
           const int owner = layout.patch(p).owner;
           if (owner == me) {
-            const int src_k = local_of[p];
+            const int src_k = layout.local_of(p);
             local_.push_back(
                 {static_cast<int>(k), dst, src_k, shape[src_k].offset(w[0], w[1], w[2])});
           } else {
@@ -86,7 +83,7 @@ FluidHalo::FluidHalo(const FluidLayout& layout, Loc loc) : loc_(loc), comm_(layo
     peer.rank = r;
     if (auto it = arrivals.find(r); it != arrivals.end()) peer.recv = it->second;
     for (int q = rdispl[r]; q < rdispl[r] + recv_counts[r]; q += 4) {
-      const int k = local_of[recvbuf[q]];
+      const int k = layout.local_of(recvbuf[q]);
       if (k < 0) throw RunError("fluid halo: a rank asked for a patch this rank does not own");
       peer.send.push_back({k, shape[k].offset(recvbuf[q + 1], recvbuf[q + 2], recvbuf[q + 3])});
     }
