@@ -28,7 +28,7 @@ double coordinate(const FluidGrid& g, int b, int i, bool face) {
 }
 
 void fill_component(const FluidLayout& layout, const Side& side, int a, bool high, int c,
-                    PatchArray& u) {
+                    PatchArray& u, const PatchArray* eps) {
   const FluidGrid& g = layout.grid();
   const int n = g.cells(a), ng = g.ghost(a);
   const int b = (a + 1) % 3, d = (a + 2) % 3;
@@ -41,7 +41,8 @@ void fill_component(const FluidLayout& layout, const Side& side, int a, bool hig
     const int ib = high ? n : 0;
     const int dir = high ? 1 : -1;
     for_plane(u, a, ib, [&](std::array<int, 3> x) {
-      if (side.kind != SideKind::Outflow) u.at(x) = dirichlet ? prescribed(x) : 0.0;
+      if (side.kind != SideKind::Outflow)
+        u.at(x) = dirichlet ? prescribed(x) / (eps ? eps->at(x) : 1.0) : 0.0;
       const double ub = u.at(x);
       for (int m = 1; m <= ng; ++m)
         u.at(at_axis(x, a, ib + dir * m)) = 2.0 * ub - u.at(at_axis(x, a, ib - dir * m));
@@ -108,13 +109,16 @@ double side_velocity(const FluidGrid& g, const Side& side, int a, int c, double 
   return shape * comp(side.velocity, c);
 }
 
-void apply_velocity_bc(const FluidLayout& layout, const Boundaries& bc, VelocityParts& u) {
+void apply_velocity_bc(const FluidLayout& layout, const Boundaries& bc, VelocityParts& u,
+                       const VelocityParts* eps_face) {
   const int dims = layout.grid().dims();
   for (int a = 0; a < dims; ++a)
     for (int h = 0; h < 2; ++h)
       for (std::size_t k = 0; k < layout.local().size(); ++k) {
         if (!layout.on_boundary(static_cast<int>(k), a, h == 1)) continue;
-        for (int c = 0; c < dims; ++c) fill_component(layout, bc.side[a][h], a, h == 1, c, u[c][k]);
+        for (int c = 0; c < dims; ++c)
+          fill_component(layout, bc.side[a][h], a, h == 1, c, u[c][k],
+                         eps_face && c == a ? &(*eps_face)[c][k] : nullptr);
       }
 }
 

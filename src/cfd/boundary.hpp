@@ -39,8 +39,12 @@ double side_velocity(const FluidGrid& grid, const Side& side, int a, int c, doub
 
 // Sets the normal velocity on the boundary faces (all but outflow faces, which the projection
 // sets) and fills the velocity ghosts outside the domain: tangential ghosts mirror the wall
-// value, normal ghosts extrapolate linearly through the boundary face.
-void apply_velocity_bc(const FluidLayout& layout, const Boundaries& bc, VelocityParts& u);
+// value, normal ghosts extrapolate linearly through the boundary face. With the fluid fraction
+// on the faces (a volume-averaged fluid, u interstitial) a prescribed normal velocity is
+// superficial: the face gets it divided by the face's fluid fraction, so that the flux through
+// the side is the one given whatever the particles next to it.
+void apply_velocity_bc(const FluidLayout& layout, const Boundaries& bc, VelocityParts& u,
+                       const VelocityParts* eps_face = nullptr);
 
 // Pressure ghosts outside the domain: zero gradient, or p = 0 on an outflow side.
 void apply_pressure_bc(const FluidLayout& layout, const Boundaries& bc, std::vector<PatchArray>& p);

@@ -50,7 +50,7 @@ FlowSolver::FlowSolver(const FluidLayout& layout, const Boundaries& bc,
 
 void FlowSolver::fill_velocity_ghosts(VelocityParts& u) const {
   for (int c = 0; c < layout_.grid().dims(); ++c) face_halo_[c]->exchange(u[c]);
-  apply_velocity_bc(layout_, bc_, u);
+  apply_velocity_bc(layout_, bc_, u, eps_face_[0].empty() ? nullptr : &eps_face_);
 }
 
 VelocityParts& FlowSolver::body_force() {
@@ -112,6 +112,7 @@ void FlowSolver::set_fluid_fraction(const std::vector<PatchArray>& eps, double d
     }
     face_halo_[c]->exchange(eps_face_[c]);
   }
+  fill_velocity_ghosts(u_); // an inflow's interstitial velocity follows the new fraction
   solver_ = std::make_unique<PressureSolver>(
       layout_.comm(), layout_.owned_cells(), layout_.first_cell(),
       pressure_matrix(layout_, bc_, number_, &eps_face_), !bc_.any_outflow(dims), settings_.rtol,
