@@ -198,7 +198,7 @@ int cfd_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                 grid.dims(), grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(),
                 nranks, flow.solver_method().c_str(), fc.settings.momentum.nu);
   FlowRecord record(fc, flow, dir);
-  FieldSeries fields{flow, dir, fc.density, {}, {}};
+  FieldSeries fields{flow, dir, fc.density, {}, {}, {}};
   RunTally t = run_steps(fc, flow, record, fields, talk);
   if (fields.times.empty() || fields.times.back() != flow.time()) fields.write();
   for (const ProbeLine& line : fc.lines)

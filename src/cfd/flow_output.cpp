@@ -18,9 +18,6 @@ std::vector<std::array<double, 4>> sample_points(const FlowSolver& flow,
                                                  const std::vector<Vec3>& points) {
   const FluidLayout& layout = flow.layout();
   const FluidGrid& g = layout.grid();
-  std::vector<int> local_of(layout.patch_count(), -1);
-  for (std::size_t k = 0; k < layout.local().size(); ++k)
-    local_of[layout.local()[k]] = static_cast<int>(k);
   std::vector<double> values(points.size() * 4, 0.0), found(points.size(), 0.0);
   for (std::size_t q = 0; q < points.size(); ++q) {
     std::array<int, 3> cell{}, pc{};
@@ -33,7 +30,7 @@ std::vector<std::array<double, 4>> sample_points(const FlowSolver& flow,
         pc[a] = layout.patch_along(a, cell[a]);
     }
     if (!inside) continue;
-    const int k = local_of[layout.patch_index(pc)];
+    const int k = layout.local_of(layout.patch_index(pc));
     if (k < 0) continue;
     found[q] = 1.0;
     for (int c = 0; c < g.dims(); ++c)
@@ -74,12 +71,14 @@ void write_probe_line(const FlowSolver& flow, const ProbeLine& line, double dens
   io::write_text_atomic(csv, out.str());
 }
 
-void write_fields_h5(const FlowSolver& flow, double density, const std::filesystem::path& h5) {
+void write_fields_h5(const FlowSolver& flow, double density, const std::filesystem::path& h5,
+                     const std::vector<CellField>& extra) {
   const FluidLayout& layout = flow.layout();
   const FluidGrid& g = layout.grid();
-  // (linear cell index, u, v, w, p) for every owned cell.
+  // (linear cell index, u, v, w, p, extra...) for every owned cell.
+  const std::size_t width = 5 + extra.size();
   std::vector<double> mine;
-  mine.reserve(5 * layout.owned_cells());
+  mine.reserve(width * layout.owned_cells());
   for (std::size_t kk = 0; kk < layout.local().size(); ++kk) {
     const Patch& p = layout.local_patch(static_cast<int>(kk));
     std::array<int, 3> x{};
@@ -98,16 +97,20 @@ void write_fields_h5(const FlowSolver& flow, double density, const std::filesyst
             mine.push_back(0.5 * (flow.velocity()[c][kk].at(x) + flow.velocity()[c][kk].at(y)));
           }
           mine.push_back(density * flow.kinematic_pressure()[kk].at(x));
+          for (const CellField& f : extra)
+            mine.push_back(f.parts->size() == layout.local().size() ? (*f.parts)[kk].at(x) : 0.0);
         }
   }
   const std::vector<double> all = parallel::gather_doubles(mine, layout.comm(), 0);
   if (layout.rank() != 0) return;
   const std::size_t n = static_cast<std::size_t>(g.total_cells());
   std::vector<double> vel(3 * n), pres(n);
-  for (std::size_t r = 0; r + 4 < all.size(); r += 5) {
+  std::vector<std::vector<double>> more(extra.size(), std::vector<double>(n));
+  for (std::size_t r = 0; r + width - 1 < all.size(); r += width) {
     const auto i = static_cast<std::size_t>(all[r]);
     for (int c = 0; c < 3; ++c) vel[3 * i + c] = all[r + 1 + c];
     pres[i] = all[r + 4];
+    for (std::size_t e = 0; e < extra.size(); ++e) more[e][i] = all[r + 5 + e];
   }
   io::H5Handle file = io::h5::create_file(h5, MPI_COMM_NULL);
   {
@@ -115,6 +118,11 @@ void write_fields_h5(const FlowSolver& flow, double density, const std::filesyst
     io::h5::write_rows(d.get(), H5T_NATIVE_DOUBLE, vel.data(), 0, n, 3, false);
     io::H5Handle q = io::h5::create_dataset(file.get(), "/pressure", H5T_IEEE_F64LE, n, 1);
     io::h5::write_rows(q.get(), H5T_NATIVE_DOUBLE, pres.data(), 0, n, 1, false);
+    for (std::size_t e = 0; e < extra.size(); ++e) {
+      io::H5Handle m =
+          io::h5::create_dataset(file.get(), "/" + extra[e].name, H5T_IEEE_F64LE, n, 1);
+      io::h5::write_rows(m.get(), H5T_NATIVE_DOUBLE, more[e].data(), 0, n, 1, false);
+    }
     static const char* names[3] = {"/x", "/y", "/z"};
     for (int a = 0; a < 3; ++a) {
       std::vector<double> f(g.cells(a) + 1);
@@ -127,7 +135,7 @@ void write_fields_h5(const FlowSolver& flow, double density, const std::filesyst
 }
 
 std::string fields_xdmf(const FluidGrid& g, const std::vector<std::string>& h5_names,
-                        const std::vector<double>& times) {
+                        const std::vector<double>& times, const std::vector<std::string>& extra) {
   std::ostringstream x;
   const long nx = g.cells(0), ny = g.cells(1), nz = g.cells(2);
   const long n = nx * ny * nz;
@@ -154,7 +162,13 @@ std::string fields_xdmf(const FluidGrid& g, const std::vector<std::string>& h5_n
       << "    <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
       << "     <DataItem Dimensions=\"" << n
       << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << f
-      << ":/pressure</DataItem>\n    </Attribute>\n   </Grid>\n";
+      << ":/pressure</DataItem>\n    </Attribute>\n";
+    for (const std::string& e : extra)
+      x << "    <Attribute Name=\"" << e << "\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+        << "     <DataItem Dimensions=\"" << n
+        << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << f << ":/" << e
+        << "</DataItem>\n    </Attribute>\n";
+    x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   return x.str();
@@ -163,12 +177,14 @@ std::string fields_xdmf(const FluidGrid& g, const std::vector<std::string>& h5_n
 void FieldSeries::write() {
   char name[64];
   std::snprintf(name, sizeof name, "fluid_%06zu.h5", names.size());
-  write_fields_h5(flow, density, dir.snapshots_dir() / name);
+  write_fields_h5(flow, density, dir.snapshots_dir() / name, extra);
   names.push_back(std::string("snapshots/") + name);
   times.push_back(flow.time());
+  std::vector<std::string> extra_names;
+  for (const CellField& f : extra) extra_names.push_back(f.name);
   if (dir.is_root())
     io::write_text_atomic(dir.root() / "fluid.xdmf",
-                          fields_xdmf(flow.layout().grid(), names, times));
+                          fields_xdmf(flow.layout().grid(), names, times, extra_names));
 }
 
 } // namespace pstac::cfd

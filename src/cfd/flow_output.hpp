@@ -26,14 +26,24 @@ struct ProbeLine {
 void write_probe_line(const FlowSolver& flow, const ProbeLine& line, double density,
                       const std::filesystem::path& csv);
 
+// A further cell-centred scalar written beside the flow's fields (e.g. the coupling's solid
+// fraction): one array per local patch, made by layout.make_array(k, Loc::Centre).
+struct CellField {
+  std::string name;
+  const std::vector<PatchArray>* parts = nullptr;
+};
+
 // Cell-centred velocity and pressure gathered onto rank 0 and written to `h5` (datasets
-// /velocity N x 3, /pressure N, /x /y /z face coordinates); collective.
-void write_fields_h5(const FlowSolver& flow, double density, const std::filesystem::path& h5);
+// /velocity N x 3, /pressure N, /x /y /z face coordinates, and /NAME N for each of `extra`);
+// collective.
+void write_fields_h5(const FlowSolver& flow, double density, const std::filesystem::path& h5,
+                     const std::vector<CellField>& extra = {});
 
 // The XDMF index (3DRectMesh, cell-centred attributes) of fields files written at `times`;
-// `h5_names` relative to the .xdmf file.
+// `h5_names` relative to the .xdmf file; `extra`: the further scalars' names.
 std::string fields_xdmf(const FluidGrid& grid, const std::vector<std::string>& h5_names,
-                        const std::vector<double>& times);
+                        const std::vector<double>& times,
+                        const std::vector<std::string>& extra = {});
 
 // The field snapshots of a run: snapshots/fluid_NNNNNN.h5 and fluid.xdmf (rewritten by rank 0
 // after each) listing them with their times. write() is collective.
@@ -43,6 +53,7 @@ struct FieldSeries {
   double density;
   std::vector<std::string> names;
   std::vector<double> times;
+  std::vector<CellField> extra;
   void write();
 };
 

@@ -45,6 +45,9 @@ public:
   StepStats step(double dt);
 
   double time() const { return time_; }
+  // Sets the clock of a fluid that starts later than the run it is part of (a coupled run's
+  // [coupling] start_time), so that its records and moving bodies keep the run's time.
+  void start_clock_at(double t) { time_ = t; }
   long steps() const { return steps_; }
   const FluidLayout& layout() const { return layout_; }
   const Boundaries& boundaries() const { return bc_; }

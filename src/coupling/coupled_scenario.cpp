@@ -78,6 +78,10 @@ config::Schema make_schema() {
                1.0, 1e9),
       real_key("min_fluid_fraction", Dim::None, "0.2",
                "Floor of the fluid fraction the drag law sees.", 0.01, 1.0),
+      real_key("start_time", Dim::Time, "0",
+               "When the fluid starts, from rest: before it the particles move without the fluid "
+               "(a bed settles dry, then the flow starts through it).",
+               0.0, 1e9),
   };
   s.section("output").keys.push_back(real_key(
       "field_interval", Dim::Time, "0",
@@ -203,14 +207,22 @@ long check_inputs(const config::Config& cfg, cfd::FlowCase& fc, scenarios::DemSe
   fc.settings.momentum.acceleration = g; // the hydrostatic pressure buoys the particles
   if (fc.dims != 3)
     throw CollectiveInputError(cfg.where("grid", "dims") + ": coupled runs need a 3D grid");
+  const double start = cfg.real("coupling", "start_time");
+  const double duration = cfg.real("simulation", "duration");
+  if (start >= duration && start > 0.0)
+    throw CollectiveInputError(cfg.where("coupling", "start_time") + ": the fluid would start at " +
+                               num(start) + " s, not before the run ends ([simulation] duration " +
+                               num(duration) + " s)");
   return dem_steps_per_fluid_step(cfg, solver.settings().dt);
 }
 
 // coupling.csv (rank 0) and the fluid field snapshots.
 class CouplingRecord {
 public:
-  CouplingRecord(const cfd::FlowCase& fc, const cfd::FlowSolver& flow, const io::RunDirectory& dir)
-      : density_(fc.density), fields_{flow, dir, fc.density, {}, {}},
+  CouplingRecord(const cfd::FlowCase& fc, const cfd::FlowSolver& flow,
+                 const FluidCoupling& coupling, const io::RunDirectory& dir)
+      : density_(fc.density), fields_{flow, dir, fc.density,
+                                      {},   {},  {{"solid_fraction", &coupling.solid_fraction()}}},
         field_every_(fc.field_interval),
         next_field_(fc.field_interval > 0 ? fc.field_interval : 1e300) {
     std::vector<io::Column> columns{{"time", "s"},
@@ -259,7 +271,7 @@ public:
     }
     if (flow.time() >= next_field_ * (1.0 - 1e-12)) {
       fields_.write();
-      next_field_ += field_every_;
+      while (next_field_ <= flow.time() * (1.0 + 1e-12)) next_field_ += field_every_;
     }
   }
 
@@ -323,6 +335,7 @@ void summarise(io::Summary& summary, const config::Config& cfg, const dem::Solve
   summary.set("coupling.fluid_steps", fluid.steps);
   summary.set("coupling.dem_steps_per_fluid_step", per_fluid);
   summary.set("coupling.fluid_dt_s", fluid.dt);
+  summary.set("coupling.start_time_s", cfg.real("coupling", "start_time"));
   summary.set("coupling.drag_law", cfg.string("coupling", "drag"));
   summary.set("coupling.two_way", coupling.settings().two_way);
   summary.set("coupling.pressure_iterations_mean",
@@ -368,18 +381,30 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
                 grid.cells(0), grid.cells(1), grid.cells(2), layout.patch_count(), per_fluid,
                 fluid_dt, cfg.string("coupling", "drag").c_str(),
                 coupling.settings().two_way ? "two-way" : "one-way (no reaction on the fluid)");
-  CouplingRecord record(fc, flow, dir);
+  CouplingRecord record(fc, flow, coupling, dir);
   FluidStepper fluid{cfg, fc, solver, flow, coupling, record, fluid_dt};
   // The fluid leads: each fluid step, from the particles' fields of its start, is taken before
-  // the DEM steps it spans (the first before the first DEM step, so that the particles start in
-  // the hydrostatic pressure); the drag's reaction of those steps enters the next one.
+  // the DEM steps it spans (the first before the first DEM step after start_time, so that the
+  // particles start in the hydrostatic pressure); the drag's reaction of those steps enters the
+  // next one. Before start_time the particles move alone.
+  const double start = cfg.real("coupling", "start_time");
   long since = 0;
+  coupling.set_active(false);
+  auto start_fluid = [&] {
+    flow.start_clock_at(solver.time);
+    coupling.set_active(true);
+    fluid();
+  };
   auto after_dem_step = [&] {
+    if (!coupling.active()) {
+      if (solver.time >= start * (1.0 - 1e-12)) start_fluid();
+      return;
+    }
     if (++since < per_fluid) return;
     since = 0;
     fluid();
   };
-  fluid();
+  if (start <= 0.0) start_fluid();
   io::Summary summary;
   const scenarios::DemRunResult run =
       scenarios::run_dem(cfg, ctx, setup, dir, summary, after_dem_step);

@@ -47,6 +47,7 @@ void FluidCoupling::add_forces(dem::ParticleStore& p, const std::vector<std::int
   const double rho = settings_.density, mu = settings_.viscosity;
   drag_ = {};
   pressure_ = {};
+  if (!active_) return;
   for (const std::int32_t i : owned) {
     const Vec3 x = p.x[i];
     const double r = p.radius[i];

@@ -50,6 +50,10 @@ public:
                   double dt) override;
   void reduce(MPI_Comm comm) override;
 
+  // While inactive the particles feel no fluid (a bed settling dry before the flow starts).
+  void set_active(bool on) { active_ = on; }
+  bool active() const { return active_; }
+
   // Before a fluid step (collective): the solid fraction of the owned particles, and the
   // reaction of the drag since the last call as the fluid's body force.
   void update_fields(const dem::ParticleStore& p, const std::vector<std::int32_t>& owned);
@@ -79,6 +83,7 @@ private:
   double max_rate_ = 0.0;
   Vec3 drag_, pressure_;
   double max_solid_ = 0.0;
+  bool active_ = true;
 };
 
 } // namespace pstac::coupling
