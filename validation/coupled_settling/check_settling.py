@@ -18,7 +18,7 @@ Judged (tolerances set before the runs were compared):
   (10 diameters each), drags the fluid around the sphere along with it; a point force smeared
   over a blob of radius a moves the fluid at its centre by about F / (6 pi mu a), a share
   d / (2 a) of the slip: 5 % for a = one cell, less as the tent spreads it over two;
-- rank independence: the two-way run on 1 rank against 2 ranks, 1e-9 relative.
+- rank independence: the two-way run on 1 and on 4 ranks against 2 ranks, 1e-9 relative.
 Usage: check_settling.py WORK_DIR [PLOT.png]
 """
 import csv
@@ -103,11 +103,13 @@ def main():
     ok &= dev <= 0.02
     t2, v2 = series(os.path.join(work, "two-way"))
     ok &= verdict("two-way terminal velocity (m/s)", tail_mean(t2, v2), vt, 0.02)
-    t3, v3 = series(os.path.join(work, "two-way-1rank"))
-    diff = max(abs(a - b) for a, b in zip(v2, v3)) / vt if len(v2) == len(v3) else float("inf")
-    print(f"{'PASS' if diff <= 1e-9 else 'FAIL'}  two-way on 1 rank against 2 ranks: largest "
-          f"velocity difference {diff:.2e} of the terminal velocity (tolerance 1e-9)")
-    ok &= diff <= 1e-9
+    for run, ranks in (("two-way-1rank", "1 rank"), ("two-way-4ranks", "4 ranks")):
+        t3, v3 = series(os.path.join(work, run))
+        diff = (max(abs(a - b) for a, b in zip(v2, v3)) / vt if len(v2) == len(v3)
+                else float("inf"))
+        print(f"{'PASS' if diff <= 1e-9 else 'FAIL'}  two-way on {ranks} against 2 ranks: "
+              f"largest velocity difference {diff:.2e} of the terminal velocity (tolerance 1e-9)")
+        ok &= diff <= 1e-9
     if len(sys.argv) > 2:
         try:
             import matplotlib

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the settling sphere (config/coupled/settling-sphere.ini) on 2 ranks two-way and one-way,
-# and two-way on 1 rank (the coupling's rank independence), then checks them
+# and two-way on 1 and 4 ranks (the coupling's rank independence), then checks them
 # (check_settling.py). Usage: run_settling.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -euo pipefail
 pstac=$1 src=$2 work=$3
@@ -13,4 +13,5 @@ mkdir -p "$work"
 "$mpiexec" --oversubscribe -n 2 "$pstac" "$ini" -q --set output.dir="$work/one-way" \
   --set coupling.two_way=off
 "$mpiexec" --oversubscribe -n 1 "$pstac" "$ini" -q --set output.dir="$work/two-way-1rank"
+"$mpiexec" --oversubscribe -n 4 "$pstac" "$ini" -q --set output.dir="$work/two-way-4ranks"
 "$py" "$src/validation/coupled_settling/check_settling.py" "$work" "$work/settling-sphere.png"
