@@ -85,13 +85,26 @@ int nearest_holding(const FluidLayout& layout, const std::array<AxisWeights, 3>&
   return best;
 }
 
-// Local patch whose array holds the whole footprint: the one owning x's cell, else the nearest.
+// Whether the array `f` holds the whole footprint.
+bool holds(const PatchArray& f, const std::array<AxisWeights, 3>& aw) {
+  for (int a = 0; a < 3; ++a)
+    if (aw[a].first < f.first(a) || aw[a].first + aw[a].count > f.last(a)) return false;
+  return true;
+}
+
+// Local patch whose array holds the whole footprint: the one owning x's cell, else the nearest
+// (by cells outside it, then the lowest index) among those whose ghosts hold it; -1 if none.
 // The direct look-up first (the search costs a pass over the rank's patches per particle).
-int patch_for(const FluidLayout& layout, const std::array<AxisWeights, 3>& aw) {
+// The nearest alone is not enough: a particle that crossed into another rank's block since the
+// last rebuild may be as near (in cells) to a patch two blocks off along one axis as to its old
+// one, whose ghosts hold it.
+int patch_for(const FluidLayout& layout, const std::vector<PatchArray>& parts,
+              const std::array<AxisWeights, 3>& aw) {
   if (const int k = nearest_holding(layout, aw); k >= 0) return k;
   int best = -1;
   long best_dist = std::numeric_limits<long>::max();
   for (std::size_t k = 0; k < layout.local().size(); ++k) {
+    if (!holds(parts[k], aw)) continue;
     const cfd::Patch& p = layout.local_patch(static_cast<int>(k));
     long dist = 0;
     for (int a = 0; a < 3; ++a) {
@@ -114,14 +127,11 @@ Footprint footprint(const FluidLayout& layout, const std::vector<PatchArray>& pa
   Footprint fp;
   fp.aw = {axis_weights(g, 0, x.x, loc), axis_weights(g, 1, x.y, loc),
            axis_weights(g, 2, x.z, loc)};
-  fp.k = patch_for(layout, fp.aw);
-  if (fp.k < 0) throw RunError("deposit: this rank owns no fluid patch");
-  const PatchArray& f = parts[fp.k];
-  for (int a = 0; a < 3; ++a)
-    if (fp.aw[a].first < f.first(a) || fp.aw[a].first + fp.aw[a].count > f.last(a))
-      throw RunError("deposit: a particle at (" + std::to_string(x.x) + ", " + std::to_string(x.y) +
-                     ", " + std::to_string(x.z) +
-                     ") lies outside its rank's fluid patches and their ghosts");
+  fp.k = patch_for(layout, parts, fp.aw);
+  if (fp.k < 0)
+    throw RunError("deposit: a particle at (" + std::to_string(x.x) + ", " + std::to_string(x.y) +
+                   ", " + std::to_string(x.z) +
+                   ") lies outside its rank's fluid patches and their ghosts");
   return fp;
 }
 
