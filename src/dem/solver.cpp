@@ -174,11 +174,14 @@ void Solver::update_ghosts() {
 }
 
 void Solver::fix_blocks(double min_width) {
-  if (steps > 0 || forces_valid_) throw RunError("Solver::fix_blocks: called after the first step");
   settings_.min_block_width = min_width;
   settings_.balance_threshold = 0.0;
   const bool due = needs_rebuild(); // collective: asked on every rank
-  if (due || !blocks_ready_ || blocks_.min_width() < min_width) rebuild();
+  if (due || !blocks_ready_ || blocks_.min_width() < min_width) {
+    rebuild();
+    // Forces a set-up computed (a sample's settling) are recomputed on the new partition.
+    forces_valid_ = false;
+  }
 }
 
 void Solver::prepare_forces() {

@@ -68,8 +68,8 @@ public:
   // that adds them until the next rebuild moves them to their block's owner.
   void insert_due();
   // A coupled run's fluid patches are the blocks: blocks at least `min_width` wide, never
-  // re-partitioned, set up now (the first rebuild, collective) so that their owners are known
-  // before the first forces. Before the first step.
+  // re-partitioned, set up now (a rebuild, collective) so that their owners are known before
+  // the next forces: before the run's first step (a set-up may have stepped, e.g. a sample).
   void fix_blocks(double min_width);
   void step(); // collective
   // Takes over a particle state computed elsewhere (the GPU backend at the end of a run):
