@@ -9,10 +9,13 @@
 #include "scenarios/dem_run.hpp"
 #include "scenarios/dem_run_record.hpp"
 #include "scenarios/drilling_setup.hpp"
+#include "scenarios/run_fluid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <sstream>
 
 namespace pstac::scenarios {
@@ -26,6 +29,7 @@ config::Schema make_schema() {
            "depth, rate of penetration, torque, mechanical specific energy, cuttings.";
   add_dem_schema(s);
   add_drilling_schema(s);
+  if (fluid_plugin().add_optional_schema) fluid_plugin().add_optional_schema(s);
   return s;
 }
 
@@ -122,9 +126,31 @@ void write_wear(const io::RunDirectory& dir, const mesh::MeshBody& bit, const We
   io::write_text_atomic(dir.root() / "bit_wear.csv", o.str());
 }
 
+// fluid = coupled: what it needs, before anything is built.
+void check_coupled_fluid(const config::Config& cfg) {
+  if (cfg.string("drilling", "fluid") != "coupled") return;
+  if (!fluid_plugin().make)
+    throw CollectiveInputError(cfg.where("drilling", "fluid") +
+                               ": coupled needs a pstac built with the CFD module (PETSc)");
+  if (!cfg.has_section("grid") || !cfg.has_section("coupling"))
+    throw CollectiveInputError(cfg.where("drilling", "fluid") +
+                               ": coupled needs the fluid's sections [grid], [fluid], [boundary] "
+                               "and [coupling] (as scenario coupled has them)");
+}
+
+// fluid = coupled: the grains in the coupling module's fluid (null otherwise).
+std::unique_ptr<RunFluid> coupled_fluid(const config::Config& cfg, const RunContext& ctx,
+                                        DemSetup& dem) {
+  if (cfg.string("drilling", "fluid") != "coupled") return nullptr;
+  return fluid_plugin().make(cfg, ctx, dem);
+}
+
 Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
+  check_coupled_fluid(cfg);
   DrillingSetup s = build_drilling(cfg, ctx.comm);
+  const std::unique_ptr<RunFluid> fluid = coupled_fluid(cfg, ctx, s.dem);
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
+  if (fluid) fluid->open(dir);
   int rank = 0;
   MPI_Comm_rank(ctx.comm, &rank);
   const bool root = rank == 0, chatty = root && !ctx.quiet && !ctx.nested;
@@ -149,7 +175,10 @@ Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
     return r.reached;
   };
   io::Summary summary;
-  run_dem(cfg, ctx, s.dem, dir, summary, {}, stop_when);
+  std::function<void()> after_step;
+  if (fluid) after_step = [&] { fluid->after_dem_step(); };
+  run_dem(cfg, ctx, s.dem, dir, summary, after_step, stop_when);
+  if (fluid) fluid->close(summary);
   summarise(s, r);
   summary.set("drilling.wob_N", s.wob);
   summary.set("drilling.rpm", s.omega * 60.0 / (2.0 * M_PI));

@@ -76,11 +76,13 @@ void add_drilling_schema(config::Schema& schema) {
                "core's height).",
                0.0, 1.0),
       real_key("max_time", Dim::Time, "1s", "... or after this long.", 1e-9, 1e6),
-      config::choice("fluid", {"dry", "film"}, "dry",
+      config::choice("fluid", {"dry", "film", "coupled"}, "dry",
                      "dry; film: the thesis' wet case without the fluid solver (ch. 11.3): a "
                      "lubricating film of film_thickness between the bit's face and the rock "
                      "resists the bit's advance by the Reynolds squeeze-film force of a disc, "
-                     "3 pi mu R^4 v / (2 h^3), subtracted from the WoB."),
+                     "3 pi mu R^4 v / (2 h^3), subtracted from the WoB; coupled: the grains in "
+                     "pstac's fluid, coupled both ways ([grid], [fluid], [boundary], [coupling] "
+                     "as in scenario coupled; the bit is not in the fluid)."),
       real_key("fluid_viscosity", Dim::Viscosity, "1e-3",
                "film: the fluid's viscosity mu in Pa s (water: "
                "1e-3).",

@@ -48,6 +48,13 @@ if(TARGET pstac)
   pstac_script_test("cli/drilling" check_drilling.sh drilling mpi 400)
   # The thesis' trends: three cores at 60 and 30 N, and wet at 60 N (long, about 10 minutes).
   pstac_script_test("long/drilling_wob" check_drilling_wob.sh drilling_wob long 1800)
+  if(TARGET pstac_coupling)
+    # Wet drilling coupled to the fluid: one core with water (~35 s); three cores dry, with
+    # water and with a mud, the wet-over-dry time ratios (long, about 4 minutes).
+    pstac_script_test("cli/drilling_coupled" check_drilling_coupled.sh drilling_coupled mpi 600)
+    pstac_script_test("long/drilling_coupled_trend" check_drilling_coupled.sh
+                      drilling_coupled_trend long 1800)
+  endif()
   # The small spreading design, one command to map PNGs with an active-learning round (long).
   pstac_script_test("long/spreading_map" check_spreading_map.sh spreading_map long 1800)
   # The same through a real one-node Slurm (array + dependent gather); needs root to start it.
