@@ -2,7 +2,8 @@
 // model (linear spring-dashpot + Coulomb slider, rotation off) and the tangential-history
 // model (rotation on), the bytes per particle-step the kernels must move, the copy bandwidth
 // measured in the same run and the fraction of it reached; plus the thesis' 1.3 M-particle
-// rheometer-scale bed. Writes a markdown table (--out) and prints it.
+// rheometer-scale bed; the memory each model takes per particle (device and host) and the
+// largest bed that fits. Writes a markdown table (--out) and prints it.
 #include "bandwidth.hpp"
 #include "dem/contact/linear_normal.hpp"
 #include "device_dem.hpp"
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <malloc.h>
 #include <random>
 #include <string>
 #include <vector>
@@ -108,8 +110,18 @@ struct Result {
   long n = 0;
   double rate = 0.0, spread = 0.0, E = 0.0, C = 0.0, bytes = 0.0, frac = 0.0;
   long steps = 0, builds = 0;
+  // Memory once the run is under way (first build done): the device's free memory before
+  // and after, and the process's heap in use (host copies, staging), per particle.
+  double device_bytes = 0.0, host_bytes = 0.0;
+  double free_before = 0.0; // device bytes free before the run's allocations
 };
 
+// Heap bytes this process holds in use (glibc's mallinfo2: small blocks and mmapped ones);
+// unlike the resident set it grows with an allocation that reuses memory freed earlier.
+double heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
+}
 Result measure(const Model& m, const Bed& bed, double d, double dt, long budget, double bw) {
   dem::PairParams p;
   p.tangential = m.tangential;
@@ -121,10 +133,14 @@ Result measure(const Model& m, const Bed& bed, double d, double dt, long budget,
   st.dt = dt;
   st.rotation = m.rotation;
   st.skin = 0.2 * d;
+  const double free0 = static_cast<double>(cuda::device_free_bytes());
+  const double heap0 = heap_bytes();
   cuda::DeviceDem dev(bed.domain, {p}, 1, bed.walls, st);
   dev.upload(bed.particles);
   dev.run(200); // warm-up: first build, the bed starts to settle
   const long n = static_cast<long>(dev.size());
+  const double dev_used = free0 - static_cast<double>(cuda::device_free_bytes());
+  const double host_used = heap_bytes() - heap0;
   const long steps = std::max(30L, budget / n);
   const long seg = std::max(10L, steps / 3);
   std::vector<double> rates;
@@ -147,6 +163,9 @@ Result measure(const Model& m, const Bed& bed, double d, double dt, long budget,
   res.C = static_cast<double>(dev.contact_entries()) / n;
   res.bytes = bytes_per_particle_step(m, res.E, res.C);
   res.frac = res.rate * res.bytes / bw;
+  res.device_bytes = dev_used / n;
+  res.host_bytes = host_used / n;
+  res.free_before = free0;
   return res;
 }
 
@@ -251,6 +270,27 @@ int main(int argc, char** argv) {
     md += line;
   };
   for (const Result& r : results) row(r);
+  // Memory: what the largest bed of each model took, and how many particles the free memory
+  // would hold at that rate (fixed costs included in the rate, so this errs low).
+  md += "\n## Memory per particle (after the first neighbour build)\n\n"
+        "Device: the drop in free device memory (cudaMemGetInfo) over set-up, upload and the "
+        "first 200 steps, over N; host: the growth of the process's heap in use (mallinfo2) over "
+        "the same (the bed's own input copy, made before, not counted). "
+        "Temporary buffers freed by then (the sort's) are not counted. Largest bed: the free "
+        "device memory before the run over the device bytes per particle.\n\n"
+        "| model | N | device bytes/particle | host bytes/particle | largest N on this card |\n"
+        "|---|---|---|---|---|\n";
+  for (const Model& m : models) {
+    const Result* big = nullptr;
+    for (const Result& r : results)
+      if (r.model == m.name && (!big || r.n > big->n)) big = &r;
+    if (!big || big->device_bytes <= 0.0) continue;
+    std::snprintf(line, sizeof line, "| %s | %ld | %.0f | %.0f | %.3g |\n", big->model.c_str(),
+                  big->n, big->device_bytes, big->host_bytes, big->free_before / big->device_bytes);
+    md += line;
+    std::fprintf(stderr, "%s memory at N=%ld: %.0f B/particle on the device, %.0f on the host\n",
+                 m.name, big->n, big->device_bytes, big->host_bytes);
+  }
   if (rheometer) {
     md += "\n## Rheometer-scale bed (thesis: 1.3 M particles, 5.7e11 particle-steps, 43.75 h "
           "on a GTX 970)\n\n";

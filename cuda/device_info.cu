@@ -33,4 +33,10 @@ int select_device_for_rank(int local_rank) {
   return id;
 }
 
+std::size_t device_free_bytes() {
+  std::size_t free = 0, total = 0;
+  PSTAC_CUDA_CHECK(cudaMemGetInfo(&free, &total));
+  return free;
+}
+
 } // namespace pstac::cuda
