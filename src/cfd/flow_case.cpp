@@ -157,15 +157,20 @@ void add_flow_schema(config::Schema& s) {
 
 namespace {
 
-// The body's motion, its axis through `origin` (default: the body's centre). The fluid's load
-// does not drive a body yet, and a 2D body has to stay in its plane.
+// The body's motion, its axis through `origin` (default: the body's centre); a 2D body has to
+// stay in its plane. motion = force: pushed along axis by applied_force and the fluid's load,
+// its weight from the fluid's gravity (the fluid's pressure gives the buoyancy).
 std::shared_ptr<mesh::Motion> body_motion(const config::Config& cfg, const std::string& sec,
-                                          const Vec3& centre, int dims) {
+                                          const Vec3& centre, int dims, const Vec3& gravity) {
   const std::string kind = cfg.string(sec, "motion");
-  if (kind == "force")
-    throw InputError(cfg.where(sec, "motion") +
-                     ": motion = force is not available for immersed bodies yet (the fluid's "
-                     "load is not fed back to the motion); prescribe the motion instead");
+  if (kind == "force") {
+    if (dims == 2 && (cfg.vec3(sec, "axis").z != 0.0 || cfg.real(sec, "omega") != 0.0))
+      throw InputError(cfg.where(sec, "axis") +
+                       ": in 2D a force-controlled body travels along an axis in the xy plane, "
+                       "without spin (omega = 0)");
+    const Vec3 origin = cfg.user_set(sec, "origin") ? cfg.vec3(sec, "origin") : centre;
+    return mesh::read_motion(cfg, sec, gravity, origin);
+  }
   if (dims == 2 && kind != "fixed") {
     const Vec3 axis = cfg.vec3(sec, "axis");
     if (axis.x != 0.0 || axis.y != 0.0)
@@ -244,6 +249,7 @@ FlowCase read_flow_case(const config::Config& cfg) {
   const double mu = cfg.real("fluid", "viscosity");
   if (!(mu > 0.0)) throw InputError(cfg.where("fluid", "viscosity") + ": must be > 0");
   fc.settings.momentum.nu = mu / fc.density;
+  fc.settings.density = fc.density;
   fc.settings.momentum.acceleration = cfg.vec3("fluid", "gravity");
   fc.settings.momentum.upwind = cfg.real("cfd", "upwind");
   fc.settings.safety = cfg.real("cfd", "safety");
@@ -279,7 +285,7 @@ FlowCase read_flow_case(const config::Config& cfg) {
     } else if (!(b.radius > 0.0)) {
       throw InputError(cfg.where(sec, "radius") + ": must be > 0");
     }
-    b.motion = body_motion(cfg, sec, b.centre, fc.dims);
+    b.motion = body_motion(cfg, sec, b.centre, fc.dims, fc.settings.momentum.acceleration);
     b.spacing = cfg.real(sec, "marker_spacing");
     b.retraction = cfg.real(sec, "marker_retraction");
     for (int a = 0; a < fc.dims; ++a)

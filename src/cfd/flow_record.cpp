@@ -22,6 +22,9 @@ FlowRecord::FlowRecord(const FlowCase& fc, const FlowSolver& flow, const io::Run
   for (const BodySpec& b : fc.bodies) {
     for (const char* q : {"fx", "fy", "fz"}) columns_.push_back({b.name + "_" + q, "N"});
     columns_.push_back({b.name + "_torque_z", "N m"});
+    // Where the body is and how fast its centre moves (a moving or force-controlled body).
+    for (const char* q : {"x", "y", "z"}) columns_.push_back({b.name + "_" + q, "m"});
+    for (const char* q : {"vx", "vy", "vz"}) columns_.push_back({b.name + "_" + q, "m/s"});
     if (coefficients) {
       columns_.push_back({b.name + "_cd", ""});
       columns_.push_back({b.name + "_cl", ""});
@@ -50,9 +53,13 @@ void FlowRecord::append(const StepStats& st, double dt) {
                           st.change / dt,
                           st.divergence,
                           flow_.kinetic_energy() * fc_.density};
-  for (const BodyLoad& l : flow_.body_loads()) {
+  for (std::size_t b = 0; b < flow_.body_loads().size(); ++b) {
+    const BodyLoad& l = flow_.body_loads()[b];
+    const ImmersedBody& body = flow_.bodies()[b];
     const Vec3 f = l.force * fc_.density;
     row.insert(row.end(), {f.x, f.y, f.z, l.torque.z * fc_.density});
+    row.insert(row.end(), {body.centre.x, body.centre.y, body.centre.z, body.velocity.x,
+                           body.velocity.y, body.velocity.z});
     if (coef_scale_ > 0.0) row.insert(row.end(), {coef_scale_ * f.x, coef_scale_ * f.y});
   }
   for (const auto& v : sample_points(flow_, points_))

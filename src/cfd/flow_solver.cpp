@@ -206,7 +206,9 @@ StepStats FlowSolver::step(double dt) {
   st.change = change;
   st.divergence = max_divergence(layout_, u_, vans ? &eps_face_ : nullptr);
   limits_ = limits(); // of the new velocity: the next step's stable_dt() and scheme choice
-  for (ImmersedBody& b : bodies_) b.advance(dt);
+  // Force-controlled bodies move under this step's load (an explicit one-step lag).
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    bodies_[b].advance(dt, loads_[b].force * settings_.density);
   time_ += dt;
   ++steps_;
   return st;

@@ -17,6 +17,7 @@ struct FlowSettings {
   std::string petsc_options;
   Vec3 initial_velocity;      // uniform start (the boundary conditions are imposed on it)
   int forcing_iterations = 1; // direct-forcing passes per step (immersed bodies)
+  double density = 1.0;       // kg/m^3: the bodies' loads in newtons (force-controlled motions)
   // Explicit momentum terms: forward Euler, Adams-Bashforth 2, or each step the one whose
   // stability limit allows the longer step (viscous-bound grids favour Euler, AB2 lifts
   // Euler's 2 nu / |u|^2 bound of central convection).

@@ -30,10 +30,10 @@ void ImmersedBody::set_motion(std::shared_ptr<mesh::Motion> m) {
   place(*this);
 }
 
-void ImmersedBody::advance(double dt) {
+void ImmersedBody::advance(double dt, const Vec3& load) {
   time += dt;
-  if (!motion) return;               // a body built without a motion stays where it is
-  motion->advance(time, dt, Vec3{}); // prescribed motions only (the load is not read)
+  if (!motion) return;             // a body built without a motion stays where it is
+  motion->advance(time, dt, load); // prescribed motions do not read the load
   place(*this);
 }
 

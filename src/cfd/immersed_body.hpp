@@ -13,8 +13,9 @@ namespace pstac::cfd {
 
 // Markers at rest positions relative to the body's reference point, each with the fluid
 // volume it forces (surface element times one cell width); the body moves rigidly by a
-// mesh::Motion (pstac's mesh motions). Without one it stays where it is, and its velocity and
-// angular velocity are only what the forcing imposes on the surface.
+// mesh::Motion (pstac's mesh motions), a force-controlled one driven by the fluid's load.
+// Without one it stays where it is, and its velocity and angular velocity are only what the
+// forcing imposes on the surface.
 struct ImmersedBody {
   std::string name;
   std::vector<Vec3> offsets; // marker positions minus `centre`
@@ -36,8 +37,9 @@ struct ImmersedBody {
   Vec3 marker_velocity(std::size_t l) const {
     return velocity + cross(angular_velocity, offsets[l]);
   }
-  // Over dt: the markers, centre and rates at the motion's pose of the new time.
-  void advance(double dt);
+  // Over dt: the markers, centre and rates at the motion's pose of the new time; `load` (N,
+  // the fluid's force on the body) drives a force-controlled motion.
+  void advance(double dt, const Vec3& load = {});
 };
 
 // A circular cylinder along z through `centre` (radius r) spanning `length` in z: rings of

@@ -103,6 +103,8 @@ if(TARGET pstac)
     # A fluid body moved by a mesh motion: the spinning cylinder's Magnus lift.
     pstac_script_test("cli/cfd_rotating_cylinder_lift" check_rotating_cylinder.sh
                       rotating_cylinder mpi 300)
+    # A force-controlled immersed body held by the fluid's load (long, about 3.5 minutes).
+    pstac_script_test("long/cfd_held_cylinder" check_held_cylinder.sh held_cylinder long 1200)
   endif()
   # The impact diagnosis example (config/diagnose/impacts) runs as the README says.
   pstac_script_test("cli/diagnose_example" check_diagnose_example.sh diagnose_example mpi 300)
