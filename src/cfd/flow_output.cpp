@@ -97,8 +97,7 @@ void write_fields_h5(const FlowSolver& flow, double density, const std::filesyst
             mine.push_back(0.5 * (flow.velocity()[c][kk].at(x) + flow.velocity()[c][kk].at(y)));
           }
           mine.push_back(density * flow.kinematic_pressure()[kk].at(x));
-          for (const CellField& f : extra)
-            mine.push_back(f.parts->size() == layout.local().size() ? (*f.parts)[kk].at(x) : 0.0);
+          for (const CellField& f : extra) mine.push_back((*f.parts)[kk].at(x));
         }
   }
   const std::vector<double> all = parallel::gather_doubles(mine, layout.comm(), 0);

@@ -7,6 +7,7 @@
 #include "io/summary_json.hpp"
 #include "scenarios/dem_setup.hpp"
 #include "scenarios/registry.hpp"
+#include "scenarios/run_fluid.hpp"
 
 #include <memory>
 
@@ -25,23 +26,23 @@ Vec3 mean_particle_velocity(const dem::Solver& solver);
 // steps, from [coupling] start_time on. Usage: construct after the DEM set-up and before
 // anything is written, open() once the run directory exists, after_dem_step() after every DEM
 // step (run_dem's after_step), close() at the end. All collective.
-class CoupledFluid {
+class CoupledFluid final : public scenarios::RunFluid {
 public:
   // Reads and checks the fluid's sections against the run (a clear error for what a coupled
   // run cannot take), lays the fluid out on the particles' blocks (fixing them) and adds the
   // coupling's forces to the solver; setup.backend becomes "cpu".
   CoupledFluid(const config::Config& cfg, const scenarios::RunContext& ctx,
                scenarios::DemSetup& setup);
-  ~CoupledFluid();
+  ~CoupledFluid() override;
   CoupledFluid(const CoupledFluid&) = delete;
   CoupledFluid& operator=(const CoupledFluid&) = delete;
 
   // coupling.csv and the fluid snapshots in `dir`, a line on the console, and the first fluid
   // step when the fluid starts at once.
-  void open(const io::RunDirectory& dir);
-  void after_dem_step();
+  void open(const io::RunDirectory& dir) override;
+  void after_dem_step() override;
   // The last fluid fields, coupling.csv closed, coupling.* in the summary.
-  void close(io::Summary& summary);
+  void close(io::Summary& summary) override;
   long fluid_steps() const;
 
 private:

@@ -56,19 +56,6 @@ int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
 }
 
 // The fluid beside another particle scenario (drilling, fluid = coupled).
-class PluginFluid final : public scenarios::RunFluid {
-public:
-  PluginFluid(const config::Config& cfg, const scenarios::RunContext& ctx,
-              scenarios::DemSetup& setup)
-      : fluid_(cfg, ctx, setup) {}
-  void open(const io::RunDirectory& dir) override { fluid_.open(dir); }
-  void after_dem_step() override { fluid_.after_dem_step(); }
-  void close(io::Summary& summary) override { fluid_.close(summary); }
-
-private:
-  CoupledFluid fluid_;
-};
-
 void add_optional_schema(config::Schema& s) {
   add_coupling_schema(s, false);
 }
@@ -76,7 +63,7 @@ void add_optional_schema(config::Schema& s) {
 std::unique_ptr<scenarios::RunFluid> make_fluid(const config::Config& cfg,
                                                 const scenarios::RunContext& ctx,
                                                 scenarios::DemSetup& setup) {
-  return std::make_unique<PluginFluid>(cfg, ctx, setup);
+  return std::make_unique<CoupledFluid>(cfg, ctx, setup);
 }
 
 } // namespace

@@ -128,27 +128,21 @@ void write_wear(const io::RunDirectory& dir, const mesh::MeshBody& bit, const We
 
 // fluid = coupled: what it needs, before anything is built.
 void check_coupled_fluid(const config::Config& cfg) {
-  if (cfg.string("drilling", "fluid") != "coupled") return;
   if (!fluid_plugin().make)
     throw CollectiveInputError(cfg.where("drilling", "fluid") +
                                ": coupled needs a pstac built with the CFD module (PETSc)");
-  if (!cfg.has_section("grid") || !cfg.has_section("coupling"))
+  if (!cfg.section_given("grid") || !cfg.section_given("coupling"))
     throw CollectiveInputError(cfg.where("drilling", "fluid") +
                                ": coupled needs the fluid's sections [grid], [fluid], [boundary] "
                                "and [coupling] (as scenario coupled has them)");
 }
 
-// fluid = coupled: the grains in the coupling module's fluid (null otherwise).
-std::unique_ptr<RunFluid> coupled_fluid(const config::Config& cfg, const RunContext& ctx,
-                                        DemSetup& dem) {
-  if (cfg.string("drilling", "fluid") != "coupled") return nullptr;
-  return fluid_plugin().make(cfg, ctx, dem);
-}
-
 Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
-  check_coupled_fluid(cfg);
+  const bool coupled = cfg.string("drilling", "fluid") == "coupled";
+  if (coupled) check_coupled_fluid(cfg);
   DrillingSetup s = build_drilling(cfg, ctx.comm);
-  const std::unique_ptr<RunFluid> fluid = coupled_fluid(cfg, ctx, s.dem);
+  // The grains in the coupling module's fluid.
+  const std::unique_ptr<RunFluid> fluid = coupled ? fluid_plugin().make(cfg, ctx, s.dem) : nullptr;
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
   if (fluid) fluid->open(dir);
   int rank = 0;
