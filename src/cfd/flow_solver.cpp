@@ -119,6 +119,10 @@ void FlowSolver::set_fluid_fraction(const std::vector<PatchArray>& eps, double d
       settings_.petsc_options);
 }
 
+ImmersedBody& FlowSolver::body(std::size_t b) {
+  return bodies_.at(b);
+}
+
 void FlowSolver::set_bodies(std::vector<ImmersedBody> bodies) {
   bodies_ = std::move(bodies);
   loads_.assign(bodies_.size(), BodyLoad{});
@@ -208,7 +212,8 @@ StepStats FlowSolver::step(double dt) {
   limits_ = limits(); // of the new velocity: the next step's stable_dt() and scheme choice
   // Force-controlled bodies move under this step's load (an explicit one-step lag).
   for (std::size_t b = 0; b < bodies_.size(); ++b)
-    bodies_[b].advance(dt, loads_[b].force * settings_.density);
+    bodies_[b].advance(dt, {loads_[b].force * settings_.density,
+                            loads_[b].torque * settings_.density, bodies_[b].centre});
   time_ += dt;
   ++steps_;
   return st;

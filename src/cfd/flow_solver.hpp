@@ -57,6 +57,8 @@ public:
   // the loads of the last step on them, per unit density.
   void set_bodies(std::vector<ImmersedBody> bodies);
   const std::vector<ImmersedBody>& bodies() const { return bodies_; }
+  // One body, to be re-posed by its owner between steps (a coupled run's meshes).
+  ImmersedBody& body(std::size_t b);
   const std::vector<BodyLoad>& body_loads() const { return loads_; }
   // Largest relative change of cell width within the kernel's reach of a marker.
   double body_width_variation() const { return forcing_.width_variation_near(bodies_); }

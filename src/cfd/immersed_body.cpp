@@ -6,35 +6,31 @@
 
 namespace pstac::cfd {
 
-namespace {
-
-// Centre, offsets and rates from the motion's current pose.
-void place(ImmersedBody& b) {
-  const mesh::Pose& pose = b.motion->pose();
-  const mesh::RigidVelocity& rv = b.motion->velocity();
-  b.centre = pose.apply(b.reference_centre);
-  for (std::size_t l = 0; l < b.offsets.size(); ++l)
-    b.offsets[l] = pose.apply(b.reference[l]) - b.centre;
-  b.velocity = rv.at(b.centre);
-  b.angular_velocity = rv.omega;
+void ImmersedBody::take_reference() {
+  reference_centre = centre;
+  reference.resize(offsets.size());
+  for (std::size_t l = 0; l < offsets.size(); ++l) reference[l] = centre + offsets[l];
 }
 
-} // namespace
+void ImmersedBody::place_at(const mesh::Pose& pose, const mesh::RigidVelocity& rate) {
+  centre = pose.apply(reference_centre);
+  for (std::size_t l = 0; l < offsets.size(); ++l) offsets[l] = pose.apply(reference[l]) - centre;
+  velocity = rate.at(centre);
+  angular_velocity = rate.omega;
+}
 
 void ImmersedBody::set_motion(std::shared_ptr<mesh::Motion> m) {
   motion = std::move(m);
   if (!motion) return;
-  reference_centre = centre;
-  reference.resize(offsets.size());
-  for (std::size_t l = 0; l < offsets.size(); ++l) reference[l] = centre + offsets[l];
-  place(*this);
+  take_reference();
+  place_at(motion->pose(), motion->velocity());
 }
 
-void ImmersedBody::advance(double dt, const Vec3& load) {
+void ImmersedBody::advance(double dt, const mesh::Load& load) {
   time += dt;
   if (!motion) return;             // a body built without a motion stays where it is
   motion->advance(time, dt, load); // prescribed motions do not read the load
-  place(*this);
+  place_at(motion->pose(), motion->velocity());
 }
 
 ImmersedBody cylinder_body(const std::string& name, const Vec3& centre, double radius,

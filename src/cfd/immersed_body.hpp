@@ -37,9 +37,15 @@ struct ImmersedBody {
   Vec3 marker_velocity(std::size_t l) const {
     return velocity + cross(angular_velocity, offsets[l]);
   }
-  // Over dt: the markers, centre and rates at the motion's pose of the new time; `load` (N,
-  // the fluid's force on the body) drives a force-controlled motion.
-  void advance(double dt, const Vec3& load = {});
+  // Over dt: the markers, centre and rates at the motion's pose of the new time; `load` (the
+  // fluid's, in N and N m) drives a force-controlled motion.
+  void advance(double dt, const mesh::Load& load = {});
+
+  // A body moved by someone else (a DEM mesh's motion in a coupled run): take the current
+  // markers and centre as the reference pose, then place_at() puts them at the pose of that
+  // reference and gives them its rates.
+  void take_reference();
+  void place_at(const mesh::Pose& pose, const mesh::RigidVelocity& rate);
 };
 
 // A circular cylinder along z through `centre` (radius r) spanning `length` in z: rings of

@@ -58,6 +58,10 @@ constexpr std::array units_table{
     Unit{Dim::Viscosity, "Pa.s", 1.0, true},
     Unit{Dim::Viscosity, "mPa.s", 1e-3, true},
     Unit{Dim::Viscosity, "cP", 1e-3, true},
+    Unit{Dim::Torque, "N.m", 1.0, true},
+    Unit{Dim::Torque, "mN.m", 1e-3, true},
+    Unit{Dim::MomentOfInertia, "kg.m2", 1.0, true},
+    Unit{Dim::MomentOfInertia, "g.cm2", 1e-7, true},
 };
 
 bool is_space(char c) {
@@ -202,6 +206,10 @@ std::string dim_name(Dim dim) {
     return "a frequency";
   case Dim::Viscosity:
     return "a dynamic viscosity";
+  case Dim::Torque:
+    return "a torque";
+  case Dim::MomentOfInertia:
+    return "a moment of inertia";
   }
   return "a quantity";
 }

@@ -54,12 +54,17 @@ double MeshBody::posed_point_tolerance() {
 
 void MeshBody::advance_pose(double t, double dt) {
   retired_ = t >= retire_time_;
-  Vec3 load;
+  Load load;
   if (motion_->needs_load()) {
-    // Every rank must move the body identically, so the load is the sum over ranks.
-    double local[3] = {local_force_.x, local_force_.y, local_force_.z}, sum[3];
-    MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, comm_);
-    load = {sum[0], sum[1], sum[2]};
+    // Every rank must move the body identically, so the load is the sum over ranks; the
+    // external load (a fluid's) is the same on every rank already.
+    double local[6] = {local_force_.x,  local_force_.y,  local_force_.z,
+                       local_torque_.x, local_torque_.y, local_torque_.z};
+    double sum[6];
+    MPI_Allreduce(local, sum, 6, MPI_DOUBLE, MPI_SUM, comm_);
+    load.force = Vec3{sum[0], sum[1], sum[2]} + external_.force;
+    load.torque = Vec3{sum[3], sum[4], sum[5]} + external_.torque;
+    load.point = torque_point();
   }
   motion_->advance(t, dt, load);
   if (motion_->moves()) geometry_stale_ = true;
@@ -72,7 +77,7 @@ void MeshBody::restart_at(double t, double dt) {
                      "motion (its state is not a function of time); run it from the start");
   retired_ = t >= retire_time_;
   // Prescribed motions are functions of time: one advance puts the body at t.
-  motion_->advance(t, dt, Vec3{});
+  motion_->advance(t, dt, Load{});
   repose();
   search_.invalidate();
 }

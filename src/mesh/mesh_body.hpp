@@ -77,6 +77,7 @@ public:
   const Vec3& force() const { return total_force_; }
   const Vec3& torque() const { return total_torque_; }
   Vec3 torque_point() const { return motion_->pose().apply(torque_point_ref_); }
+  const Vec3& torque_point_reference() const { return torque_point_ref_; }
   // The load of the last step when another engine (the GPU backend) stepped the particles:
   // sets what local_force(), local_torque() and contact_count() report (reduce() sums it).
   void set_step_load(const Vec3& force, const Vec3& torque, std::size_t contacts) {
@@ -84,6 +85,14 @@ public:
     local_torque_ = torque;
     contacts_ = contacts;
   }
+  // A load from outside the particles (a fluid's force, and its torque about torque_point()),
+  // the same on every rank, added to theirs in what a force-controlled motion feels from now
+  // on; force() and torque() stay the particles' alone.
+  void set_external_load(const Vec3& force, const Vec3& torque) {
+    external_.force = force;
+    external_.torque = torque;
+  }
+  const Load& external_load() const { return external_; }
   long search_builds() const { return search_.builds(); }
   std::size_t contact_count() const { return contacts_; } // this rank, last step
   std::size_t stored_springs() const { return history_.size(); }
@@ -109,6 +118,7 @@ private:
   std::vector<MeshContact> found_;
   std::vector<dem::ContactHistory*> springs_;
   Vec3 local_force_, local_torque_, total_force_, total_torque_;
+  Load external_; // its point unused: torque_point() at the time it acts
   std::size_t contacts_ = 0;
   double retire_time_ = std::numeric_limits<double>::infinity();
   ArchardParams wear_params_;

@@ -136,6 +136,11 @@ std::unique_ptr<Motion> motion(const Section& s, const Vec3& gravity, const Vec3
   f.gravity = gravity;
   f.initial_speed = dot(s.vec("velocity"), f.axis);
   f.omega = s.real("omega");
+  f.inertia = s.real("moment_of_inertia");
+  f.applied_torque = s.real("applied_torque");
+  if (f.inertia == 0.0 && f.applied_torque != 0.0)
+    throw InputError(s.cfg.where(s.name, "applied_torque") +
+                     ": needs moment_of_inertia > 0 (without it the spin stays omega)");
   return std::make_unique<ForceMotion>(f);
 }
 

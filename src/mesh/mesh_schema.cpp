@@ -39,6 +39,12 @@ std::vector<KeySpec> motion_keys() {
       key("applied_force", Type::Real, Dim::Force, "0",
           "force: applied load along axis (negative pushes against axis)."),
       key("body_mass", Type::Real, Dim::Mass, "0", "force: mass of the moving body.", 0.0),
+      key("moment_of_inertia", Type::Real, Dim::MomentOfInertia, "0",
+          "force: the body's moment of inertia about axis; > 0 frees its spin, driven by "
+          "applied_torque against the load's torque from omega on (0: the spin stays omega).",
+          0.0),
+      key("applied_torque", Type::Real, Dim::Torque, "0",
+          "force, moment_of_inertia > 0: drive torque about axis (right-handed)."),
   };
 }
 

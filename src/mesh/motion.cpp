@@ -31,7 +31,7 @@ void ConstantMotion::set_time(double t) {
   velocity_.centre = pose_.position;
 }
 
-void ConstantMotion::advance(double t, double /*dt*/, const Vec3& /*load*/) {
+void ConstantMotion::advance(double t, double /*dt*/, const Load& /*load*/) {
   set_time(t);
 }
 

@@ -7,13 +7,21 @@
 
 namespace pstac::mesh {
 
+// What acts on a body during a step (the particles' contacts, a fluid's load), summed over
+// ranks: the force, and the torque about `point` (a point in space at the body's current pose).
+struct Load {
+  Vec3 force;
+  Vec3 torque;
+  Vec3 point;
+};
+
 class Motion {
 public:
   virtual ~Motion() = default;
   virtual std::string kind() const = 0;
-  // Moves the body to time t (from t - dt). `load` is the force of the particles on the body
-  // during the last step, summed over ranks; only force-controlled motions read it.
-  virtual void advance(double t, double dt, const Vec3& load) = 0;
+  // Moves the body to time t (from t - dt) under the load of the last step; only
+  // force-controlled motions read it.
+  virtual void advance(double t, double dt, const Load& load) = 0;
   // True when advance() reads `load` (the caller then has to sum it over ranks each step).
   virtual bool needs_load() const { return false; }
   // False only for a body that never leaves its reference pose (no re-posing needed).
@@ -36,7 +44,7 @@ public:
   ConstantMotion(const Vec3& velocity, const Vec3& axis, double omega, const Vec3& origin,
                  std::string kind = "velocity");
   std::string kind() const override { return kind_; }
-  void advance(double t, double dt, const Vec3& load) override;
+  void advance(double t, double dt, const Load& load) override;
   bool moves() const override { return moves_; }
   // Pose and velocity at time t (what advance(t, ...) sets).
   void set_time(double t);

@@ -53,7 +53,7 @@ void ProgramMotion::set_time(double t) {
   velocity_.centre = pose_.position;
 }
 
-void ProgramMotion::advance(double t, double /*dt*/, const Vec3& /*load*/) {
+void ProgramMotion::advance(double t, double /*dt*/, const Load& /*load*/) {
   set_time(t);
 }
 

@@ -24,7 +24,7 @@ public:
   ProgramMotion(const Vec3& axis, const Vec3& origin);
   ProgramMotion(const Vec3& axis, const Vec3& origin, const Vec3& travel);
   std::string kind() const override { return "program"; }
-  void advance(double t, double dt, const Vec3& load) override;
+  void advance(double t, double dt, const Load& load) override;
   // Throws InputError for a segment that starts before the previous one ends or has end < start.
   void append(const Segment& s);
   double end_time() const { return segments_.empty() ? 0.0 : segments_.back().end; }

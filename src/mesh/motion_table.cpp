@@ -108,7 +108,7 @@ void TableMotion::set_time(double t) {
   velocity_.centre = pose_.position;
 }
 
-void TableMotion::advance(double t, double /*dt*/, const Vec3& /*load*/) {
+void TableMotion::advance(double t, double /*dt*/, const Load& /*load*/) {
   set_time(t);
 }
 

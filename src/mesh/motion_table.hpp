@@ -42,7 +42,7 @@ class TableMotion : public Motion {
 public:
   TableMotion(const std::vector<MotionTableRow>& rows, const Vec3& axis, const Vec3& origin);
   std::string kind() const override { return "table"; }
-  void advance(double t, double dt, const Vec3& load) override;
+  void advance(double t, double dt, const Load& load) override;
   void set_time(double t);
 
 private:

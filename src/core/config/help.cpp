@@ -99,7 +99,7 @@ std::string reference_markdown(const std::vector<const Schema*>& schemas) {
                     "A value without a suffix is in SI. Suffixes follow the number, with or "
                     "without a space (`2ms`, `2 ms`).\n\n"
                     "| Quantity | SI | Accepted suffixes |\n|---|---|---|\n";
-  for (int d = static_cast<int>(Dim::Length); d <= static_cast<int>(Dim::Viscosity); ++d) {
+  for (int d = static_cast<int>(Dim::Length); d <= static_cast<int>(Dim::MomentOfInertia); ++d) {
     const auto dim = static_cast<Dim>(d);
     std::string name = units::dim_name(dim);
     name = name.substr(name.find(' ') + 1);

@@ -26,7 +26,9 @@ enum class Dim {
   SurfaceEnergy,   // J/m2
   EnergyDensity,   // J/m3
   Frequency,       // 1/s (rates: particles per second etc.)
-  Viscosity        // Pa.s, mPa.s, cP (dynamic viscosity)
+  Viscosity,       // Pa.s, mPa.s, cP (dynamic viscosity)
+  Torque,          // N.m, mN.m
+  MomentOfInertia  // kg.m2, g.cm2
 };
 
 struct KeySpec {

@@ -192,7 +192,7 @@ TEST_CASE("force-controlled motion: a load equal to the applied force holds it s
   ForceMotion m(spec);
   // The particles push back with F_app + M g reversed (and a sideways part, which is guided).
   const Vec3 load{0.3, -0.1, 2.0 + 0.5 * 9.81};
-  for (int k = 1; k <= 1000; ++k) m.advance(k * 1e-4, 1e-4, load);
+  for (int k = 1; k <= 1000; ++k) m.advance(k * 1e-4, 1e-4, {load, {}, {}});
   CHECK(std::abs(m.axial_speed()) < 1e-12);
   CHECK(std::abs(m.axial_travel()) < 1e-15);
 }
@@ -211,8 +211,81 @@ TEST_CASE("a force-controlled body in a film reaches the terminal speed F / c",
     ForceMotion m(spec);
     const double tau = spec.mass / spec.damping;
     const int steps = std::max(50, static_cast<int>(std::ceil(40.0 * tau / dt)));
-    for (int k = 1; k <= steps; ++k) m.advance(k * dt, dt, Vec3{});
+    for (int k = 1; k <= steps; ++k) m.advance(k * dt, dt, Load{});
     INFO("c dt / M = " << c_dt_over_m);
     CHECK(m.axial_speed() == Approx(spec.applied_force / spec.damping).epsilon(1e-9));
   }
+}
+
+TEST_CASE("force-controlled motion with a moment of inertia: the drive torque spins it up",
+          "[mesh][motion][force]") {
+  // No load: I dw/dt = T, so w = w0 + T t / I and the angle w0 t + T t^2 / (2 I) (the
+  // trapezoid is exact on a linear w).
+  ensure_mpi();
+  ForceMotionSpec spec;
+  spec.axis = {0, 0, 1};
+  spec.origin = {0.001, -0.002, 0.0};
+  spec.mass = 0.1;
+  spec.omega = 2.0;
+  spec.inertia = 3e-4;
+  spec.applied_torque = 6e-4; // 2 rad/s^2
+  TriMesh bit = make_box({-0.002, -0.002, 0.0}, {0.004, 0.002, 0.01}, 1);
+  MeshBody b("drill", bit, 1, std::make_unique<ForceMotion>(spec), table(Law{}), 1e-4,
+             MPI_COMM_SELF);
+  const double dt = 1e-4;
+  const int n = 5000;
+  for (int k = 1; k <= n; ++k) b.advance(k * dt, dt);
+  const double t = n * dt;
+  const auto& fm = static_cast<const ForceMotion&>(b.motion());
+  CHECK(fm.spin() == Approx(2.0 + 2.0 * t).epsilon(1e-12));
+  const Vec3 want = rot_z(bit.vertex(3) - spec.origin, 2.0 * t + t * t) + spec.origin;
+  mesh_test::check_vec(b.mesh().vertex(3), want, 1e-11);
+  CHECK(b.motion().velocity().omega.z == Approx(2.0 + 2.0 * t).epsilon(1e-12));
+}
+
+TEST_CASE("force-controlled spin: a load's torque is taken about the axis", "[mesh][motion]") {
+  // A tangential force f at radius r, given with zero torque about its own point, turns the
+  // body by r f about the axis; a drive torque of -r f holds it still. The axial load itself
+  // balances the applied force and the weight, so nothing moves.
+  ForceMotionSpec spec;
+  spec.axis = {0, 0, 1};
+  spec.origin = {0.5, 0.5, 0.0};
+  spec.applied_force = -2.0;
+  spec.mass = 0.5;
+  spec.gravity = {0, 0, -9.81};
+  spec.inertia = 1e-3;
+  const double r = 0.03, f = 0.4;
+  spec.applied_torque = -r * f;
+  ForceMotion m(spec);
+  const Load load{{0.0, f, 2.0 + 0.5 * 9.81}, {}, {0.5 + r, 0.5, 0.1}};
+  for (int k = 1; k <= 1000; ++k) m.advance(k * 1e-4, 1e-4, load);
+  CHECK(std::abs(m.spin()) < 1e-12);
+  CHECK(std::abs(m.axial_speed()) < 1e-12);
+  // Without the drive torque the load alone spins it up at r f / I.
+  spec.applied_torque = 0.0;
+  ForceMotion free_spin(spec);
+  for (int k = 1; k <= 1000; ++k) free_spin.advance(k * 1e-4, 1e-4, load);
+  CHECK(free_spin.spin() == Approx(r * f / 1e-3 * 0.1).epsilon(1e-12));
+}
+
+TEST_CASE("a mesh's external load moves its force-controlled motion, not its contact force",
+          "[mesh][motion]") {
+  ensure_mpi();
+  ForceMotionSpec spec;
+  spec.axis = {0, 0, 1};
+  spec.applied_force = -1.0;
+  spec.mass = 0.2;
+  spec.gravity = {0, 0, -9.81};
+  TriMesh plate = make_box({-0.01, -0.01, 0.0}, {0.01, 0.01, 0.002}, 1);
+  MeshBody b("plate", plate, 1, std::make_unique<ForceMotion>(spec), table(Law{}), 1e-4,
+             MPI_COMM_SELF);
+  // A fluid holding it up: the applied force and the weight, reversed.
+  b.set_external_load({0.0, 0.0, 1.0 + 0.2 * 9.81}, {});
+  for (int k = 1; k <= 100; ++k) b.advance(k * 1e-4, 1e-4);
+  const auto& fm = static_cast<const ForceMotion&>(b.motion());
+  CHECK(std::abs(fm.axial_speed()) < 1e-12);
+  CHECK(b.force().z == 0.0); // the particles' load alone
+  b.set_external_load({}, {});
+  b.advance(101e-4, 1e-4);
+  CHECK(fm.axial_speed() == Approx(-(1.0 / 0.2 + 9.81) * 1e-4).epsilon(1e-12));
 }
