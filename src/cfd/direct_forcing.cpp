@@ -92,14 +92,14 @@ std::vector<BodyLoad> DirectForcing::apply(const std::vector<ImmersedBody>& bodi
       ms.push_back(m);
     }
   const std::size_t n = ms.size();
-  std::vector<double> total(n * 3, 0.0); // sum of f_l over the iterations
-  for (int it = 0; it < iterations_; ++it) {
-    // Interpolation by the owner of each marker's cell (a marker outside every patch's
-    // domain cell, e.g. past a wall, is left unforced).
-    std::vector<double> u(n * 3, 0.0), found(n, 0.0);
-    for (std::size_t l = 0; l < n; ++l) {
-      if (ms[l].local < 0) continue;
-      const int k = ms[l].local;
+  // The kernel's weights do not change over the iterations: per marker and component, the
+  // interpolation stencil (by the owner, around the patch's image of the marker) and the
+  // spreading stencil, with the patch coordinate of each stencil line (-1: past a wall).
+  std::vector<Stencil> interp(n * 3), spread(n * 3);
+  std::vector<std::array<std::array<int, 5>, 3>> line_patch(n), line_index(n);
+  std::vector<double> found(n, 0.0);
+  for (std::size_t l = 0; l < n; ++l) {
+    if (ms[l].local >= 0) {
       std::array<int, 3> home{ms[l].cell[0], ms[l].cell[1], ms[l].cell[2]};
       // The stored indices around a periodic image: shift the marker into the patch.
       Vec3 x = ms[l].x;
@@ -109,17 +109,38 @@ std::vector<BodyLoad> DirectForcing::apply(const std::vector<ImmersedBody>& bodi
           comp_ref(x, a) += shift > 0 ? g.hi(a) - g.lo(a) : g.lo(a) - g.hi(a);
           home[a] += shift;
         }
+      for (int c = 0; c < dims; ++c) interp[3 * l + c] = stencil(g, c, x, home.data());
       found[l] = 1.0;
+    }
+    for (int c = 0; c < dims; ++c) spread[3 * l + c] = stencil(g, c, ms[l].x, ms[l].cell);
+    const Stencil& s0 = spread[3 * l];
+    for (int a = 0; a < 3; ++a)
+      for (int q = 0; q < s0.count[a]; ++q) {
+        int i = s0.first[a] + q;
+        if (g.periodic(a)) i = ((i % g.cells(a)) + g.cells(a)) % g.cells(a);
+        const bool inside = i >= 0 && i < g.cells(a);
+        line_index[l][a][q] = i;
+        line_patch[l][a][q] = inside ? layout_.patch_along(a, i) : -1;
+      }
+  }
+  // A marker outside every patch's domain cell (e.g. past a wall) is left unforced.
+  MPI_Allreduce(MPI_IN_PLACE, found.data(), static_cast<int>(n), MPI_DOUBLE, MPI_SUM,
+                layout_.comm());
+  std::vector<double> total(n * 3, 0.0); // sum of f_l over the iterations
+  for (int it = 0; it < iterations_; ++it) {
+    // Interpolation by the owner of each marker's cell.
+    std::vector<double> u(n * 3, 0.0);
+    for (std::size_t l = 0; l < n; ++l) {
+      if (ms[l].local < 0) continue;
+      const int k = ms[l].local;
       for (int c = 0; c < dims; ++c) {
-        const Stencil s = stencil(g, c, x, home.data());
         double sum = 0.0;
-        for_stencil(s, [&](const std::array<int, 3>& i, double w) { sum += w * f[c][k].at(i); });
+        for_stencil(interp[3 * l + c],
+                    [&](const std::array<int, 3>& i, double w) { sum += w * f[c][k].at(i); });
         u[3 * l + c] = sum;
       }
     }
     MPI_Allreduce(MPI_IN_PLACE, u.data(), static_cast<int>(u.size()), MPI_DOUBLE, MPI_SUM,
-                  layout_.comm());
-    MPI_Allreduce(MPI_IN_PLACE, found.data(), static_cast<int>(n), MPI_DOUBLE, MPI_SUM,
                   layout_.comm());
     std::vector<double> force(n * 3, 0.0);
     for (std::size_t l = 0; l < n; ++l)
@@ -128,33 +149,33 @@ std::vector<BodyLoad> DirectForcing::apply(const std::vector<ImmersedBody>& bodi
           force[3 * l + c] = (comp(ms[l].v, c) - u[3 * l + c]) / dt;
           total[3 * l + c] += force[3 * l + c];
         }
-    // Spreading onto this rank's own updated faces, marker by marker in a fixed order.
-    for (std::size_t kk = 0; kk < layout_.local().size(); ++kk) {
-      const Patch& p = layout_.local_patch(static_cast<int>(kk));
-      for (std::size_t l = 0; l < n; ++l) {
-        if (found[l] == 0.0) continue;
-        // The kernel reaches two cells from the marker's cell: skip patches beyond that
-        // (periodic images aside, which the wrap below handles).
-        bool near = true;
-        for (int a = 0; a < 3; ++a)
-          if (!g.periodic(a) &&
-              (ms[l].cell[a] + 3 < p.lo[a] || ms[l].cell[a] - 3 >= p.lo[a] + p.n[a]))
-            near = false;
-        if (!near) continue;
-        double hvol = 1.0;
-        for (int a = 0; a < 3; ++a)
-          hvol *= g.width(a, std::clamp(ms[l].cell[a], -g.ghost(a), g.cells(a) + g.ghost(a) - 1));
-        for (int c = 0; c < dims; ++c) {
-          const double amount = dt * force[3 * l + c] * ms[l].volume / hvol;
-          const Stencil s = stencil(g, c, ms[l].x, ms[l].cell);
-          for_stencil(s, [&](std::array<int, 3> i, double w) {
-            for (int a = 0; a < 3; ++a) {
-              if (g.periodic(a)) i[a] = ((i[a] % g.cells(a)) + g.cells(a)) % g.cells(a);
-              if (i[a] < p.lo[a] || i[a] >= p.lo[a] + p.n[a]) return;
+    // Spreading onto this rank's own updated faces, marker by marker in a fixed order (so each
+    // face sums its markers' parts in the same order on any layout): each stencil point goes
+    // to the local patch that owns it, if any.
+    for (std::size_t l = 0; l < n; ++l) {
+      if (found[l] == 0.0) continue;
+      double hvol = 1.0;
+      for (int a = 0; a < 3; ++a)
+        hvol *= g.width(a, std::clamp(ms[l].cell[a], -g.ghost(a), g.cells(a) + g.ghost(a) - 1));
+      const auto& lp = line_patch[l];
+      const auto& li = line_index[l];
+      for (int c = 0; c < dims; ++c) {
+        const double amount = dt * force[3 * l + c] * ms[l].volume / hvol;
+        const Stencil& s = spread[3 * l + c];
+        for (int qz = 0; qz < s.count[2]; ++qz) {
+          if (lp[2][qz] < 0) continue;
+          for (int qy = 0; qy < s.count[1]; ++qy) {
+            if (lp[1][qy] < 0) continue;
+            for (int qx = 0; qx < s.count[0]; ++qx) {
+              if (lp[0][qx] < 0) continue;
+              const double w = s.w[0][qx] * s.w[1][qy] * s.w[2][qz];
+              if (w == 0.0) continue;
+              const std::array<int, 3> i{li[0][qx], li[1][qy], li[2][qz]};
+              if (!g.periodic(c) && i[c] == 0) continue; // a boundary face keeps its condition
+              const int kk = local_of_[layout_.patch_index({lp[0][qx], lp[1][qy], lp[2][qz]})];
+              if (kk >= 0) f[c][kk].at(i) += w * amount;
             }
-            if (!g.periodic(c) && i[c] == 0) return; // a boundary face keeps its condition
-            f[c][kk].at(i) += w * amount;
-          });
+          }
         }
       }
     }
