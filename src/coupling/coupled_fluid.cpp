@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "coupling/coupled_layout.hpp"
 #include "coupling/fluid_coupling.hpp"
+#include "coupling/immersed_meshes.hpp"
 #include "io/timeseries_csv.hpp"
 
 #include <algorithm>
@@ -61,6 +62,13 @@ void add_coupling_schema(config::Schema& s, bool required) {
                1.0, 1e9),
       real_key("min_fluid_fraction", Dim::None, "0.2",
                "Floor of the fluid fraction the drag law sees.", 0.01, 1.0),
+      key("immersed", Type::String, Dim::None, "",
+          "Meshes the fluid sees (resolved coupling): names of the run's meshes ([mesh.NAME], "
+          "the drilling scenario's bit), comma-separated. Each forces the fluid to its surface's "
+          "velocity (direct forcing, [cfd] forcing_iterations) and feels the fluid's force and "
+          "torque in its force-controlled motion."),
+      real_key("marker_spacing", Dim::None, "1",
+               "Distance between an immersed mesh's forcing points, in cell widths.", 0.2, 4.0),
       real_key("start_time", Dim::Time, "0",
                "When the fluid starts, from rest: before it the particles move without the fluid "
                "(a bed settles dry, then the flow starts through it).",
@@ -178,6 +186,11 @@ long check_inputs(const config::Config& cfg, cfd::FlowCase& fc, scenarios::DemSe
   fc.settings.momentum.acceleration = g; // the hydrostatic pressure buoys the particles
   if (fc.dims != 3)
     throw CollectiveInputError(cfg.where("grid", "dims") + ": coupled runs need a 3D grid");
+  if (!fc.bodies.empty())
+    throw CollectiveInputError(
+        cfg.where("body." + fc.bodies.front().name, "shape") +
+        ": a coupled run's fluid sees its meshes, not [body.*] sections (the particles would "
+        "pass through them): make it a [mesh.NAME] and name it in [coupling] immersed");
   const double start = cfg.real("coupling", "start_time");
   const double duration = cfg.real("simulation", "duration");
   if (start >= duration && start > 0.0)
@@ -191,7 +204,8 @@ long check_inputs(const config::Config& cfg, cfd::FlowCase& fc, scenarios::DemSe
 class CouplingRecord {
 public:
   CouplingRecord(const cfd::FlowCase& fc, const cfd::FlowSolver& flow,
-                 const FluidCoupling& coupling, const io::RunDirectory& dir)
+                 const FluidCoupling& coupling, const ImmersedMeshes& immersed,
+                 const io::RunDirectory& dir)
       : density_(fc.density), fields_{flow, dir, fc.density,
                                       {},   {},  {{"solid_fraction", &coupling.solid_fraction()}}},
         field_every_(fc.field_interval),
@@ -213,6 +227,18 @@ public:
       probes_.push_back(q.at);
       columns.push_back({"p_" + q.name, "Pa"});
     }
+    // Immersed meshes: the fluid's force and torque (about the mesh's torque point) on each.
+    for (const mesh::MeshBody* m : immersed.meshes()) {
+      for (const char* c : {"x", "y", "z"})
+        columns.push_back({m->name() + "_fluid_force_" + c, "N"});
+      for (const char* c : {"x", "y", "z"})
+        columns.push_back({m->name() + "_fluid_torque_" + c, "N m"});
+      // and its motion: the velocity of its torque point and its angular velocity.
+      for (const char* c : {"x", "y", "z"})
+        columns.push_back({m->name() + "_velocity_" + c, "m/s"});
+      for (const char* c : {"x", "y", "z"}) columns.push_back({m->name() + "_omega_" + c, "rad/s"});
+    }
+    immersed_ = &immersed;
     if (dir.is_root())
       series_ = std::make_unique<io::TimeSeriesWriter>(dir.root() / "coupling.csv", columns);
   }
@@ -238,6 +264,14 @@ public:
                               ke,
                               static_cast<double>(iterations)};
       for (const auto& v : at_probes) row.push_back(density_ * v[3]);
+      for (std::size_t k = 0; k < immersed_->meshes().size(); ++k) {
+        const cfd::BodyLoad& l = flow.body_loads()[k];
+        const mesh::MeshBody& m = *immersed_->meshes()[k];
+        const Vec3 v = m.motion().velocity().at(m.torque_point());
+        for (const Vec3& w :
+             {l.force * density_, l.torque * density_, v, m.motion().velocity().omega})
+          for (const double c : {w.x, w.y, w.z}) row.push_back(c);
+      }
       series_->append(row);
     }
     if (flow.time() >= next_field_ * (1.0 - 1e-12)) {
@@ -257,6 +291,7 @@ private:
   cfd::FieldSeries fields_;
   double field_every_, next_field_;
   std::vector<Vec3> probes_;
+  const ImmersedMeshes* immersed_ = nullptr;
   std::unique_ptr<io::TimeSeriesWriter> series_;
 };
 
@@ -267,12 +302,14 @@ struct FluidStepper {
   dem::Solver& solver;
   cfd::FlowSolver& flow;
   FluidCoupling& coupling;
+  ImmersedMeshes& immersed;
   CouplingRecord& record;
   double dt;
   long steps = 0, iterations = 0;
 
   void operator()() {
     coupling.update_fields(solver.particles, solver.owned_indices());
+    immersed.before_fluid_step(flow);
     const double lim = flow.stable_dt() / fc.settings.safety;
     if (dt > lim)
       throw RunError("coupled: at t = " + num(flow.time()) + " s the fluid step " + num(dt) +
@@ -293,6 +330,7 @@ struct FluidStepper {
       throw RunError("coupled: the fluid velocity is no longer finite at t = " + num(flow.time()) +
                      " s");
     coupling.after_fluid_step();
+    immersed.after_fluid_step(flow, fc.density);
     ++steps;
     iterations += st.solve.iterations;
     coupling.reduce(solver.comm());
@@ -302,7 +340,7 @@ struct FluidStepper {
 
 void summarise(io::Summary& summary, const config::Config& cfg, const dem::Solver& solver,
                const cfd::FluidLayout& layout, const FluidCoupling& coupling,
-               const FluidStepper& fluid, long per_fluid) {
+               const ImmersedMeshes& immersed, const FluidStepper& fluid, long per_fluid) {
   summary.set("coupling.fluid_steps", fluid.steps);
   summary.set("coupling.dem_steps_per_fluid_step", per_fluid);
   summary.set("coupling.fluid_dt_s", fluid.dt);
@@ -316,6 +354,19 @@ void summarise(io::Summary& summary, const config::Config& cfg, const dem::Solve
   const Vec3 vp = mean_particle_velocity(solver);
   summary.set("coupling.final_particle_velocity_m_s", std::vector<double>{vp.x, vp.y, vp.z});
   summary.set("coupling.max_solid_fraction", coupling.max_solid_fraction());
+  for (std::size_t k = 0; k < immersed.meshes().size(); ++k) {
+    const mesh::MeshBody& m = *immersed.meshes()[k];
+    const std::string pre = "coupling.immersed." + m.name() + ".";
+    const Vec3 f = m.external_load().force, t = m.external_load().torque;
+    summary.set(pre + "markers", static_cast<long>(immersed.markers()[k]));
+    summary.set(pre + "final_fluid_force_N", std::vector<double>{f.x, f.y, f.z});
+    summary.set(pre + "final_fluid_torque_N_m", std::vector<double>{t.x, t.y, t.z});
+    const auto& rv = m.motion().velocity();
+    summary.set(pre + "final_velocity_m_s",
+                std::vector<double>{rv.linear.x, rv.linear.y, rv.linear.z});
+    summary.set(pre + "final_angular_velocity_rad_s",
+                std::vector<double>{rv.omega.x, rv.omega.y, rv.omega.z});
+  }
 }
 
 } // namespace
@@ -343,6 +394,7 @@ struct CoupledFluid::State {
   std::unique_ptr<cfd::FluidLayout> layout;
   std::unique_ptr<cfd::FlowSolver> flow;
   FluidCoupling* coupling = nullptr; // owned by the solver (a force contributor)
+  std::unique_ptr<ImmersedMeshes> immersed;
   std::unique_ptr<CouplingRecord> record;
   std::unique_ptr<FluidStepper> fluid;
   long since = 0;
@@ -372,6 +424,7 @@ CoupledFluid::CoupledFluid(const config::Config& cfg, const scenarios::RunContex
                                num(fluid_dt) + " s is above the fluid's stable limit " +
                                num(limit) +
                                " s (viscous limit at rest); take fewer DEM steps per fluid step");
+  s.immersed = std::make_unique<ImmersedMeshes>(cfg, s.solver, *s.flow);
   auto owned = std::make_unique<FluidCoupling>(*s.flow, read_settings(cfg, s.fc));
   s.coupling = owned.get();
   s.solver.add_contributor(std::move(owned));
@@ -400,10 +453,19 @@ void CoupledFluid::open(const io::RunDirectory& dir) {
                 s.per_fluid, s.per_fluid * s.solver.settings().dt,
                 s.cfg.string("coupling", "drag").c_str(),
                 s.coupling->settings().two_way ? "two-way" : "one-way (no reaction on the fluid)");
-  s.record = std::make_unique<CouplingRecord>(s.fc, *s.flow, *s.coupling, dir);
-  s.fluid =
-      std::make_unique<FluidStepper>(FluidStepper{s.cfg, s.fc, s.solver, *s.flow, *s.coupling,
-                                                  *s.record, s.per_fluid * s.solver.settings().dt});
+  if (dir.is_root() && !s.ctx.quiet && !s.ctx.nested) {
+    for (std::size_t k = 0; k < s.immersed->meshes().size(); ++k)
+      std::printf("pstac: coupled: mesh %s in the fluid: %zu forcing points\n",
+                  s.immersed->meshes()[k]->name().c_str(), s.immersed->markers()[k]);
+    if (!s.immersed->empty() && s.flow->body_width_variation() > 0.05)
+      std::printf("pstac: warning: cell widths change by %.0f %% within two cells of an immersed "
+                  "mesh; the delta kernel assumes a uniform grid there\n",
+                  100.0 * s.flow->body_width_variation());
+  }
+  s.record = std::make_unique<CouplingRecord>(s.fc, *s.flow, *s.coupling, *s.immersed, dir);
+  s.fluid = std::make_unique<FluidStepper>(FluidStepper{s.cfg, s.fc, s.solver, *s.flow, *s.coupling,
+                                                        *s.immersed, *s.record,
+                                                        s.per_fluid * s.solver.settings().dt});
   // The fluid leads: each fluid step, from the particles' fields of its start, is taken before
   // the DEM steps it spans (the first before the first DEM step after start_time, so that the
   // particles start in the hydrostatic pressure); the drag's reaction of those steps enters the
@@ -426,7 +488,7 @@ void CoupledFluid::after_dem_step() {
 void CoupledFluid::close(io::Summary& summary) {
   State& s = *s_;
   s.record->close(*s.flow);
-  summarise(summary, s.cfg, s.solver, *s.layout, *s.coupling, *s.fluid, s.per_fluid);
+  summarise(summary, s.cfg, s.solver, *s.layout, *s.coupling, *s.immersed, *s.fluid, s.per_fluid);
 }
 
 long CoupledFluid::fluid_steps() const {

@@ -34,7 +34,9 @@ const config::Schema& coupled_schema() {
 // Phases: check, layout (the particles' blocks become the fluid's patches), fluid set-up, the
 // shared time loop (run_dem, a fluid step every dem_steps DEM steps), summary.
 int coupled_run(const config::Config& cfg, const scenarios::RunContext& ctx) {
-  scenarios::DemSetup setup = scenarios::build_dem(cfg, ctx.comm);
+  // Meshes in the fluid may make a run without particles (the fluid moves them alone).
+  scenarios::DemSetup setup =
+      scenarios::build_dem(cfg, ctx.comm, {}, !cfg.string("coupling", "immersed").empty());
   CoupledFluid fluid(cfg, ctx, setup);
   io::RunDirectory dir(cfg.string("output", "dir"), ctx.comm);
   fluid.open(dir);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fmt/format.h>
 #include <memory>
 
 namespace pstac::scenarios {
@@ -75,11 +76,17 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   const double duration = setup.duration;
   const double dt = solver.settings().dt;
   const Cadence every = cadence_of(cfg, duration, dt);
-  if (root && !ctx.quiet)
-    std::printf("pstac: %s, dt = %.4g s (%.4g of the collision time %.4g s), %ld steps to "
-                "t = %.4g s, output in %s\n",
-                cfg.scenario().c_str(), dt, dt / setup.collision_time, setup.collision_time,
-                every.total_steps, solver.time + duration, dir.root().c_str());
+  if (root && !ctx.quiet) {
+    // Without particles (meshes in a fluid alone) there is no collision time to compare with.
+    const std::string of_collision =
+        std::isfinite(setup.collision_time)
+            ? fmt::format(" ({:.4g} of the collision time {:.4g} s)", dt / setup.collision_time,
+                          setup.collision_time)
+            : std::string(" (no particle pair)");
+    std::printf("pstac: %s, dt = %.4g s%s, %ld steps to t = %.4g s, output in %s\n",
+                cfg.scenario().c_str(), dt, of_collision.c_str(), every.total_steps,
+                solver.time + duration, dir.root().c_str());
+  }
 
   RunState state(solver);
   if (!restart.empty()) {

@@ -366,7 +366,7 @@ void check_time_step(const config::Config& cfg, double dt, double collision_time
 }
 
 DemSetup build_dem_here(const config::Config& cfg, MPI_Comm comm,
-                        const std::vector<std::string>& body_materials) {
+                        const std::vector<std::string>& body_materials, bool particles_optional) {
   dem::MaterialTable mats = dem::build_material_table(cfg);
   std::vector<dem::Wall> walls;
   for (const auto& name : cfg.instances("wall")) walls.push_back(build_wall(cfg, name, mats));
@@ -375,7 +375,7 @@ DemSetup build_dem_here(const config::Config& cfg, MPI_Comm comm,
   std::uint64_t k = 0;
   for (const auto& name : cfg.instances("insert"))
     specs.push_back(build_insert(cfg, name, mats, seed * 1000003ULL + (++k)));
-  if (specs.empty())
+  if (specs.empty() && !particles_optional)
     throw InputError(cfg.source_file() + ": no [insert.NAME] section: nothing to simulate");
   const dem::Domain domain = build_domain(cfg);
   for (const auto& spec : specs) check_insert_fits(cfg, spec, domain, walls);
@@ -419,9 +419,10 @@ DemSetup build_dem_here(const config::Config& cfg, MPI_Comm comm,
 // The set-up depends only on the config and the files it names, so every rank fails alike;
 // the agreement makes sure of it before the error is printed once.
 DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
-                   const std::vector<std::string>& body_materials) {
+                   const std::vector<std::string>& body_materials, bool particles_optional) {
   DemSetup out;
-  io::agree_on_input(comm, [&] { out = build_dem_here(cfg, comm, body_materials); });
+  io::agree_on_input(comm,
+                     [&] { out = build_dem_here(cfg, comm, body_materials, particles_optional); });
   return out;
 }
 

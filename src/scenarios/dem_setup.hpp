@@ -31,7 +31,10 @@ struct DemSetup {
 // stiffest, lightest pair times [simulation] timestep_fraction unless timestep is given.
 // `body_materials` names the materials of bodies a scenario adds itself (the rheometer's
 // vessel and blade), so that their pairs with the particles count for the time step too.
+// A run without [insert.NAME] is refused unless `particles_optional` (a coupled run whose
+// fluid moves meshes alone).
 DemSetup build_dem(const config::Config& cfg, MPI_Comm comm,
-                   const std::vector<std::string>& body_materials = {});
+                   const std::vector<std::string>& body_materials = {},
+                   bool particles_optional = false);
 
 } // namespace pstac::scenarios
