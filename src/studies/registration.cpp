@@ -6,6 +6,7 @@
 #include "studies/farm.hpp"
 #include "studies/fill_height.hpp"
 #include "studies/predict.hpp"
+#include "studies/rock_calibration.hpp"
 #include "studies/synthesize.hpp"
 #include "studies/train.hpp"
 
@@ -16,6 +17,10 @@ void register_studies() {
   scenarios::add_scenario(
       {"calibrate", "study: mu_pp (VE1), mu_pv (VE2) and V_max (rheometer) of a virtual avatar",
        &calibration_schema, &calibration_run});
+  scenarios::add_scenario({"calibrate_rock",
+                           "study: the bond strength of a rock avatar for a target point load "
+                           "(or sigma_c), at fixed stiffness",
+                           &rock_calibration_schema, &rock_calibration_run});
   scenarios::add_scenario(
       {"fill_height", "study: rheometer at several fill heights, dE/dh line fits and N-RMS errors",
        &fill_height_schema, &fill_height_run});

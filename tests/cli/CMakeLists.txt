@@ -55,6 +55,8 @@ if(TARGET pstac)
     pstac_script_test("long/drilling_coupled_trend" check_drilling_coupled.sh
                       drilling_coupled_trend long 1800)
   endif()
+  # The rock calibration study on the small soft core, and the calibrated avatar's own test.
+  pstac_script_test("cli/calibrate_rock" check_calibrate_rock.sh calibrate_rock mpi 900)
   # The small spreading design, one command to map PNGs with an active-learning round (long).
   pstac_script_test("long/spreading_map" check_spreading_map.sh spreading_map long 1800)
   # The same through a real one-node Slurm (array + dependent gather); needs root to start it.
