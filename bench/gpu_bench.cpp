@@ -3,9 +3,11 @@
 // model (rotation on), the bytes per particle-step the kernels must move, the copy bandwidth
 // measured in the same run and the fraction of it reached; plus the thesis' 1.3 M-particle
 // rheometer-scale bed; the memory each model takes per particle (device and host) and the
-// largest bed that fits. Writes a markdown table (--out) and prints it.
+// largest bed that fits; and DEM-Engine's comparison bed (--deme: Hertz-Mindlin, stated so
+// that anyone can rerun it in DEM-Engine). Writes a markdown table (--out) and prints it.
 #include "bandwidth.hpp"
 #include "dem/contact/linear_normal.hpp"
+#include "dem/contact/pair_setup.hpp"
 #include "device_dem.hpp"
 #include "device_info.hpp"
 
@@ -169,6 +171,79 @@ Result measure(const Model& m, const Bed& bed, double d, double dt, long budget,
   return res;
 }
 
+// DEM-Engine's comparison bed (issue 20, item 3): N spheres of d = 2 mm (2500 kg/m3) on a
+// cubic lattice of `spacing` (2.1 mm), n x n x n with n the nearest cube root of N, at rest in
+// a closed box (six planes, a half spacing from the outer centres) that they fall in under
+// gravity.
+Bed lattice_box_bed(long n_target, double d, double spacing) {
+  Bed b;
+  const int n =
+      std::max(2, static_cast<int>(std::lround(std::cbrt(static_cast<double>(n_target)))));
+  const double L = n * spacing;
+  b.domain.lo = {0, 0, 0};
+  b.domain.hi = {L, L, L};
+  for (int a = 0; a < 3; ++a)
+    for (const double side : {0.0, L}) {
+      dem::Wall w;
+      w.type = dem::WallType::Plane;
+      Vec3 point{0, 0, 0}, normal{0, 0, 0};
+      (a == 0 ? point.x : a == 1 ? point.y : point.z) = side;
+      (a == 0 ? normal.x : a == 1 ? normal.y : normal.z) = side == 0.0 ? 1.0 : -1.0;
+      w.point = point;
+      w.axis = normal;
+      b.walls.push_back(w);
+    }
+  std::int64_t id = 0;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        b.particles.add(id++, {(i + 0.5) * spacing, (j + 0.5) * spacing, (k + 0.5) * spacing},
+                        0.5 * d, 2500.0, 0);
+  return b;
+}
+
+// The DEM-Engine bed's run: Hertz-Mindlin (E = 10 MPa, nu = 0.3 for both spheres and walls;
+// restitution 0.8 by Tsuji's damping, friction 0.3, Mindlin's tangential spring with a dashpot
+// of the normal one's coefficient), rotation on, dt = 2 us, 2500 steps (0.005 s) of settling,
+// then 1000 steps timed as one stretch.
+Result measure_deme(const Bed& bed, double d, double bw) {
+  dem::PairParams p;
+  p.normal = dem::NormalLaw::Hertz;
+  p.tangential = dem::TangentialLaw::History;
+  p.restitution = 0.8;
+  p.friction = 0.3;
+  p.gt_ratio = 1.0;
+  p.defined = true;
+  dem::derive_pair_params(p, 10e6, 0.3, 10e6, 0.3);
+  cuda::DeviceSettings st;
+  st.dt = 2e-6;
+  st.rotation = true;
+  st.skin = 0.2 * d;
+  const double free0 = static_cast<double>(cuda::device_free_bytes());
+  cuda::DeviceDem dev(bed.domain, {p}, 1, bed.walls, st);
+  dev.upload(bed.particles);
+  dev.run(2500);
+  const long n = static_cast<long>(dev.size());
+  const long builds0 = dev.stats().builds;
+  const auto t0 = std::chrono::steady_clock::now();
+  dev.run(1000);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Result res;
+  res.model = "DEM-Engine bed (Hertz-Mindlin, rotation on)";
+  res.n = n;
+  res.rate = static_cast<double>(n) * 1000.0 / s;
+  res.steps = 1000;
+  res.builds = dev.stats().builds - builds0;
+  res.E = static_cast<double>(dev.stats().neighbor_entries) / n;
+  res.C = static_cast<double>(dev.contact_entries()) / n;
+  const Model hm{"Hertz-Mindlin", dem::TangentialLaw::History, true};
+  res.bytes = bytes_per_particle_step(hm, res.E, res.C);
+  res.frac = res.rate * res.bytes / bw;
+  res.device_bytes = (free0 - static_cast<double>(cuda::device_free_bytes())) / n;
+  res.free_before = free0;
+  return res;
+}
+
 std::vector<long> parse_sizes(const char* s) {
   std::vector<long> out;
   std::string str(s);
@@ -189,6 +264,8 @@ int main(int argc, char** argv) {
   long budget = 3000000000L; // particle-steps per (model, N), about 2 s at the target rate
   std::string out_path;
   bool rheometer = true;
+  std::vector<long> deme_sizes; // --deme 1e6,4e6: DEM-Engine's bed at these N
+  bool deme_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--sizes" && i + 1 < argc)
@@ -199,9 +276,13 @@ int main(int argc, char** argv) {
       out_path = argv[++i];
     else if (a == "--no-rheometer")
       rheometer = false;
+    else if (a == "--deme" && i + 1 < argc)
+      deme_sizes = parse_sizes(argv[++i]);
+    else if (a == "--deme-only")
+      deme_only = true;
     else {
       std::fprintf(stderr, "usage: gpu_bench [--sizes 1e5,1e6] [--budget 3e9] [--out FILE.md] "
-                           "[--no-rheometer]\n");
+                           "[--no-rheometer] [--deme 1e6,4e6] [--deme-only]\n");
       return 2;
     }
   }
@@ -215,7 +296,20 @@ int main(int argc, char** argv) {
   const double d = 2e-3, dt = 3e-5;
   const Model models[] = {{"thesis (slider, rotation off)", dem::TangentialLaw::Slider, false},
                           {"history (spring, rotation on)", dem::TangentialLaw::History, true}};
+  if (deme_only) {
+    sizes.clear();
+    rheometer = false;
+  }
   std::vector<Result> results;
+  std::vector<Result> deme;
+  for (long n : deme_sizes) {
+    deme.push_back(measure_deme(lattice_box_bed(n, d, 2.1e-3), d, bw));
+    const Result& r = deme.back();
+    std::fprintf(stderr,
+                 "DEM-Engine bed N=%ld: %.3e particle-steps/s (1000 steps, %.3f s), E %.2f, C "
+                 "%.2f, %ld rebuilds, %.0f B/particle on the device\n",
+                 r.n, r.rate, 1000.0 * r.n / r.rate, r.E, r.C, r.builds, r.device_bytes);
+  }
   for (const Model& m : models)
     for (long n : sizes) {
       const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
@@ -230,7 +324,7 @@ int main(int argc, char** argv) {
     }
   // The same model through the kernel compiled for every law (what a run mixing laws gets).
   for (long n : sizes)
-    if (n == 1000000) {
+    if (n == 1000000 && !deme_only) {
       setenv("PSTAC_CUDA_GENERIC_LAWS", "1", 1);
       const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
       results.push_back(measure(models[0], bed, d, dt, budget, bw));
@@ -270,6 +364,20 @@ int main(int argc, char** argv) {
     md += line;
   };
   for (const Result& r : results) row(r);
+  if (!deme.empty()) {
+    md += "\n## DEM-Engine's comparison bed\n\n"
+          "N spheres of 2 mm (2500 kg/m3, E = 10 MPa, nu = 0.3), Hertz-Mindlin with friction 0.3 "
+          "and restitution 0.8 (Tsuji damping; Mindlin's tangential spring, its dashpot the "
+          "normal one's coefficient), rotation on, on a cubic lattice of 2.1 mm (n x n x n) at "
+          "rest in a closed box of six planes, falling under gravity; dt 2 us, 2500 steps "
+          "(0.005 s) of settling, then 1000 steps timed as one stretch (host clock around "
+          "DeviceDem::run). Generic-law kernel (Hertz). DEM-Engine itself: not timed in this "
+          "run (docs/benchmarks.md says how).\n\n"
+          "| model | N | particle-steps/s | spread | steps timed | rebuilds | list "
+          "entries/particle | contacts/particle | bytes/particle-step | bandwidth reached | "
+          "fraction of copy bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Result& r : deme) row(r);
+  }
   // Memory: what the largest bed of each model took, and how many particles the free memory
   // would hold at that rate (fixed costs included in the rate, so this errs low).
   md += "\n## Memory per particle (after the first neighbour build)\n\n"
