@@ -57,6 +57,12 @@ for seed in seeds:
           f"{s['coupling']['fluid_steps']} fluid steps, coupling.csv rows and fluid snapshots")
     check(drag > 0.0, f"the fluid's largest drag on the grains across the axis {drag:.3g} N "
           f"(the WoB is {s['drilling']['wob_N']:.3g} N)")
+    # The bit in the fluid: the fluid's axial force on it each fluid step, and its torque.
+    fz = [float(r["bit_fluid_force_z [N]"]) for r in rows]
+    tz = [float(r["bit_fluid_torque_z [N m]"]) for r in rows]
+    check(max(abs(v) for v in fz) > 0.0 and max(abs(v) for v in tz) > 0.0,
+          f"the fluid's load on the bit: axial force mean {sum(fz) / len(fz):.3g} N (largest "
+          f"{max(abs(v) for v in fz):.3g} N), torque mean {sum(tz) / len(tz):.3g} N m")
 if "dry" in kinds:
     for k in ("water", "mud"):
         ratios = []
