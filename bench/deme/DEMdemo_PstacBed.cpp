@@ -7,6 +7,7 @@
 // (host clock around DoDynamicsThenSync). Built inside DEM-Engine's demo folder by
 // scripts/bench-deme (DEM-Engine is fetched, never committed). Prints one line per N:
 //   deme N=<N> steps=1000 seconds=<s> rate=<particle-steps/s>
+// and, as it goes, the set-up's phases with their wall time (argv[2]: DEM-Engine's verbosity).
 #include <DEM/API.h>
 #include <DEM/HostSideHelpers.hpp>
 #include <chrono>
