@@ -25,6 +25,9 @@ Judged (tolerances set before the runs were compared):
 - refined (a second run with cells of 2/3 mm, `refined` in run_rotor.sh, label long): the error
   smaller than the coarse run's, and the first-order extrapolation of the two (the kernel's
   offset scales with the cell) within 3 % of Couette's.
+- rank independence (PSTAC_ROTOR_RANKS: the first 0.1 s on 1, 2 and 4 ranks): the spin's
+  history on 1 and 4 ranks within 1e-9 of the final spin from 2 ranks' (the forcing's sums
+  are in the same order on any layout; the pressure solve's iterations are not);
 Informative: the fluid's torque on the stator, which exceeds T by the torque the forcing band
 also passes to the fluid outside the stator (that fluid turns slowly backwards; the box walls
 hold it); a solid wall would pass none.
@@ -131,6 +134,15 @@ def main():
         e0 = w0 / OMEGA_REF - 1.0
         ok &= line(abs(e0) <= 0.03, f"first-order extrapolation to zero cell width: {w0:.5g} "
                    f"rad/s ({e0:+.2%}, tolerance 3%)")
+    ranks = os.environ.get("PSTAC_ROTOR_RANKS", "").split()
+    if ranks:
+        ref = series(ranks[1])[1]  # 2 ranks
+        for run, n in ((ranks[0], 1), (ranks[2], 4)):
+            w = series(run)[1]
+            diff = (max(abs(a - b) for a, b in zip(w, ref)) / abs(ref[-1])
+                    if len(w) == len(ref) else float("inf"))
+            ok &= line(diff <= 1e-9, f"{n} rank{'s' if n > 1 else ''} against 2: largest spin "
+                       f"difference over the first 0.1 s {diff:.2e} of the spin (tolerance 1e-9)")
     plot(out, curves)
     sys.exit(0 if ok else 1)
 
