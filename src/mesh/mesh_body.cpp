@@ -53,7 +53,7 @@ double MeshBody::posed_point_tolerance() {
 }
 
 void MeshBody::advance_pose(double t, double dt) {
-  retired_ = t >= retire_time_;
+  retired_ = t >= retire_time_ || t < active_from_;
   Load load;
   if (motion_->needs_load()) {
     // Every rank must move the body identically, so the load is the sum over ranks; the
@@ -75,7 +75,7 @@ void MeshBody::restart_at(double t, double dt) {
     throw InputError("mesh '" + name_ +
                      "': a restart cannot restore its force-controlled "
                      "motion (its state is not a function of time); run it from the start");
-  retired_ = t >= retire_time_;
+  retired_ = t >= retire_time_ || t < active_from_;
   // Prescribed motions are functions of time: one advance puts the body at t.
   motion_->advance(t, dt, Load{});
   repose();

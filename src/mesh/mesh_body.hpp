@@ -36,6 +36,8 @@ public:
   // From time t on the body touches nothing (a mould taken off a finished sample); it stays
   // where it is in the snapshots. Honoured by the CPU backend.
   void retire_at(double t) { retire_time_ = t; }
+  // Before time t the body touches nothing (a guide put in place once a mould is gone).
+  void activate_at(double t) { active_from_ = t; }
   bool retired() const { return retired_; }
 
   // Archard wear of the body's triangles from now on: each contact adds k F_n |v_t| dt / H to
@@ -121,6 +123,7 @@ private:
   Load external_; // its point unused: torque_point() at the time it acts
   std::size_t contacts_ = 0;
   double retire_time_ = std::numeric_limits<double>::infinity();
+  double active_from_ = -std::numeric_limits<double>::infinity();
   ArchardParams wear_params_;
   std::vector<double> wear_; // this rank's worn volume per triangle (empty until worn)
   bool retired_ = false;

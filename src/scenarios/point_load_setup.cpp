@@ -42,10 +42,15 @@ void add_point_load_schema(config::Schema& schema) {
       real_key("core_height", Dim::Length, "23mm",
                "Height the piston compacts the fill to (thesis: 23 mm, for a 36 mm core).", 1e-6,
                10),
-      config::choice("loading", {"axial"}, "axial",
-                     "axial: platens on the core's flat faces, along its axis. (Diametral "
-                     "loading needs the core held: a free core squeezed across its side slips "
-                     "out between the tips; not yet offered.)"),
+      config::choice("loading", {"axial", "diametral"}, "axial",
+                     "axial: platens on the core's flat faces, along its axis; diametral: across "
+                     "its side (along x, at mid-height), the core held by frictionless guides "
+                     "(guide_gap) that catch it if it slips out between the tips."),
+      real_key("guide_gap", Dim::Length, "0",
+               "diametral: gap between the core and its guides, two plates beside it (y) and "
+               "two beyond its faces (z, from the mould's release on); 0: two of the largest "
+               "grain diameters (nearer guides squeeze the core sideways as it flattens).",
+               0.0, 1.0),
       config::key("mould_material", Type::String, Dim::None, "mould",
                   "Material of the mould's tube, floor and piston."),
       config::key("platen_material", Type::String, Dim::None, "vessel",
@@ -177,8 +182,44 @@ void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out)
   for (mesh::MeshBody* b : {out.tube, out.floor, out.piston}) b->retire_at(T.release_end);
 }
 
+// Diametral loading's holding: a core squeezed across its side between two tips is unstable
+// sideways (moving off the loading line shortens the chord between the tips) and along its
+// axis; a free core slips out. Two plates beside it (normal y, guide_gap from its side) and two
+// beyond its faces (normal z, guide_gap beyond where the floor and piston backed off, touching
+// from the release's end on), of the mould's frictionless material, catch it if it starts to;
+// they carry no load along the loading line (frictionless, normal across it).
+void add_guides(const config::Config& cfg, const Fill& fill, PointLoadSetup& out) {
+  dem::Solver& solver = *out.dem.solver;
+  const int mat =
+      solver.materials().index(cfg.string(kS, "mould_material"), cfg.where(kS, "mould_material"));
+  const double d = fill.d_max, R = out.core.radius, H = out.core.height;
+  const double g = cfg.real(kS, "guide_gap") > 0.0 ? cfg.real(kS, "guide_gap") : 2.0 * d;
+  const double gap = cfg.real_or(kS, "release_gap", d);
+  const Vec3 b = out.core.base;
+  const double span = 2.0 * (R + 3.0 * d); // wide enough for the core and the tips' region
+  auto plate = [&](const std::string& name, const Vec3& origin, const Vec3& u, const Vec3& v,
+                   double from) {
+    mesh::PlateSpec p;
+    p.origin = origin;
+    p.u = u;
+    p.v = v;
+    mesh::MeshBody* body =
+        mesh::add_mesh_body(solver, name, mesh::make_plate(p), mat,
+                            std::make_unique<mesh::ConstantMotion>(mesh::fixed_motion()));
+    body->activate_at(from);
+  };
+  const double lo = b.z - gap - g, hi = b.z + H + gap + g; // the z guides
+  const Vec3 c{b.x - 0.5 * span, b.y - 0.5 * span, 0.0};
+  // Normals (u x v) towards the core.
+  plate("guide_y_lo", {c.x, b.y - R - g, lo - d}, {0, 0, hi - lo + 2 * d}, {span, 0, 0}, -1e300);
+  plate("guide_y_hi", {c.x, b.y + R + g, lo - d}, {span, 0, 0}, {0, 0, hi - lo + 2 * d}, -1e300);
+  const double from = out.sample.empty() ? out.times.release_end : 0.0;
+  plate("guide_z_lo", {c.x, c.y, lo}, {span, 0, 0}, {0, span, 0}, from);
+  plate("guide_z_hi", {c.x, c.y, hi}, {0, span, 0}, {span, 0, 0}, from);
+}
+
 // The platens' tips at the start: on the loading line through the core's centre, outside the
-// mould: above the piston's start and below the floor.
+// mould: above the piston's start and below the floor (axial), beyond the tube (diametral).
 void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& out) {
   dem::Solver& solver = *out.dem.solver;
   const int mat =
@@ -186,12 +227,20 @@ void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& ou
   const double d = fill.d_max;
   out.loading = cfg.string(kS, "loading");
   out.centre = out.core.base + Vec3{0.0, 0.0, 0.5 * out.core.height};
-  // Axial: the upper platen moves down onto the lower one.
-  out.axis = {0.0, 0.0, -1.0};
-  out.moving_tip = fill.region.base.z + fill.region.height + 1.25 * d - out.centre.z;
-  // Below the floor's lowest point after it backs off.
   const double gap = cfg.real_or(kS, "release_gap", d);
-  out.fixed_tip = 0.5 * out.core.height + gap + d;
+  if (out.loading == "diametral") {
+    // Across the side at mid-height: the platen at +x moves towards the one at -x; both
+    // start outside the mould's tube.
+    out.axis = {-1.0, 0.0, 0.0};
+    out.moving_tip = out.fixed_tip = out.core.radius + 1.25 * d;
+    add_guides(cfg, fill, out);
+  } else {
+    // Axial: the upper platen moves down onto the lower one.
+    out.axis = {0.0, 0.0, -1.0};
+    out.moving_tip = fill.region.base.z + fill.region.height + 1.25 * d - out.centre.z;
+    // Below the floor's lowest point after it backs off.
+    out.fixed_tip = 0.5 * out.core.height + gap + d;
+  }
   mesh::PlatenConeSpec cone;
   cone.included_angle = cfg.real(kS, "cone_angle");
   cone.tip_radius = cfg.real(kS, "tip_radius");
@@ -218,7 +267,9 @@ void add_platens(const config::Config& cfg, const Fill& fill, PointLoadSetup& ou
   out.clearance = cfg.real_or(kS, "clearance", 0.05 * d);
   out.approach_speed = cfg.real(kS, "approach_speed");
   out.loading_rate = cfg.real(kS, "loading_rate");
-  out.max_displacement = cfg.real_or(kS, "max_displacement", 0.3 * out.core.height);
+  out.max_displacement =
+      cfg.real_or(kS, "max_displacement",
+                  0.3 * (out.loading == "diametral" ? 2.0 * out.core.radius : out.core.height));
   out.load_drop = cfg.real(kS, "load_drop");
   out.confirm_displacement = cfg.real_or(kS, "confirm_displacement", 0.25 * d);
   out.k_factor = cfg.real(kS, "k_factor");

@@ -4,8 +4,8 @@
 # the mould run writes its sample and a load curve; the same test from the sample file on 1 and
 # 2 ranks gives the same curve bit for bit; P, D, I_s and sigma_c agree with eqs. 10.8-10.9;
 # the test from it starts with the same bonds; the plot script draws it; a sample from another
-# mould is refused. (The loading rate:
-# long/point_load_rate.)
+# mould is refused; the same sample loaded diametrally (held by guides) splits. (The loading
+# rate: long/point_load_rate.)
 # Usage: check_point_load.sh PSTAC_EXE SOURCE_DIR WORK_DIR
 set -uo pipefail
 exe=$1 src=$2 work=$3
@@ -71,4 +71,39 @@ else
   echo "FAIL  a sample from another mould: exit $rc: $(tail -3 other.log)"
   fail=1
 fi
+# Diametral loading of the same sample (across its side, held by frictionless guides): it fails,
+# D is the squeezed diameter, the fracture is mostly tensile (a split between the tips), and the
+# guides' largest force is reported beside the failure load.
+"$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/point-load-diametral.ini" "${small[@]}" \
+  --set point_load.sample=made/sample.h5 --set output.dir=diametral >diametral.log 2>&1 ||
+  { echo "FAIL  the diametral test: $(tail -3 diametral.log)"; fail=1; }
+"$py" - <<'PY' || fail=1
+import csv, json
+ok = True
+def check(cond, text):
+    global ok
+    ok &= bool(cond)
+    print(("PASS" if cond else "FAIL") + "  " + text)
+s = json.load(open("diametral/summary.json"))
+p = s["point_load"]
+D, P = p["platen_distance_m"], p["failure_load_N"]
+check(p["loading"] == "diametral" and p["failed"] and P > 0,
+      f"diametral: failed at P = {P:.4g} N")
+check(0.7 * 18e-3 < D < 18e-3, f"diametral: D = {D * 1e3:.4g} mm, the 18 mm diameter squeezed")
+check(abs(p["strength_index_Pa"] - P / D ** 2) <= 1e-9 * P / D ** 2, "diametral: I_s = P / D^2")
+b = s["bonds"]
+share = b["broken_tension"] / max(1, b["broken_tension"] + b["broken_shear"])
+check(share > 0.5, f"diametral: {share:.0%} of the {b['broken_tension'] + b['broken_shear']} "
+      "broken bonds broke in tension (a split)")
+# When the peak came (load_displacement.csv), and what the guides held until then.
+curve = list(csv.DictReader(l for l in open("diametral/load_displacement.csv") if not l.startswith("#")))
+t_peak = min(curve, key=lambda r: abs(float(r["displacement"]) - p["failure_displacement_m"]))["time"]
+rows = list(csv.DictReader(l for l in open("diametral/timeseries.csv") if not l.startswith("#")))
+def guide_max(rs):
+    return max([abs(float(r[c])) for r in rs for c in r if c.startswith("mesh_guide") and "_f" in c] or [0.0])
+before = guide_max([r for r in rows if float(r["time [s]"]) <= float(t_peak)])
+print(f"INFO  diametral: the guides' largest force until the peak {before:.3g} N ({before / P:.0%} of "
+      f"P), over the whole run {guide_max(rows):.3g} N")
+raise SystemExit(0 if ok else 1)
+PY
 exit $fail
