@@ -23,7 +23,8 @@ Vec3 mean_particle_velocity(const dem::Solver& solver);
 
 // Unresolved CFD-DEM around a DEM run (src/coupling/fluid_coupling.hpp states the model): the
 // fluid's patches are the particles' blocks, one fluid step per [coupling] dem_steps DEM
-// steps, from [coupling] start_time on. Usage: construct after the DEM set-up and before
+// steps, from [coupling] start_time on; with [coupling] immersed, the run's meshes in the fluid
+// too (coupling/immersed_meshes.hpp). Usage: construct after the DEM set-up and before
 // anything is written, open() once the run directory exists, after_dem_step() after every DEM
 // step (run_dem's after_step), close() at the end. All collective.
 class CoupledFluid final : public scenarios::RunFluid {
