@@ -257,35 +257,195 @@ std::vector<long> parse_sizes(const char* s) {
   return out;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+// Command-line options (usage in bench/README.md).
+struct Options {
   std::vector<long> sizes = {100000, 300000, 1000000, 2000000, 4000000, 10000000};
   long budget = 3000000000L; // particle-steps per (model, N), about 2 s at the target rate
   std::string out_path;
   bool rheometer = true;
   std::vector<long> deme_sizes; // --deme 1e6,4e6: DEM-Engine's bed at these N
+};
+
+// False (after the usage line) for an unknown option.
+bool parse_options(int argc, char** argv, Options& o) {
   bool deme_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--sizes" && i + 1 < argc)
-      sizes = parse_sizes(argv[++i]);
+      o.sizes = parse_sizes(argv[++i]);
     else if (a == "--budget" && i + 1 < argc)
-      budget = static_cast<long>(std::stod(argv[++i]));
+      o.budget = static_cast<long>(std::stod(argv[++i]));
     else if (a == "--out" && i + 1 < argc)
-      out_path = argv[++i];
+      o.out_path = argv[++i];
     else if (a == "--no-rheometer")
-      rheometer = false;
+      o.rheometer = false;
     else if (a == "--deme" && i + 1 < argc)
-      deme_sizes = parse_sizes(argv[++i]);
+      o.deme_sizes = parse_sizes(argv[++i]);
     else if (a == "--deme-only")
       deme_only = true;
     else {
       std::fprintf(stderr, "usage: gpu_bench [--sizes 1e5,1e6] [--budget 3e9] [--out FILE.md] "
                            "[--no-rheometer] [--deme 1e6,4e6] [--deme-only]\n");
-      return 2;
+      return false;
     }
   }
+  if (deme_only) {
+    o.sizes.clear();
+    o.rheometer = false;
+  }
+  return true;
+}
+
+const double kDiameter = 2e-3, kDt = 3e-5;
+const Model kModels[] = {{"thesis (slider, rotation off)", dem::TangentialLaw::Slider, false},
+                         {"history (spring, rotation on)", dem::TangentialLaw::History, true}};
+
+// Phase "dense beds": both models at every N, then the thesis model at 1 M through the kernel
+// compiled for every law (what a run mixing laws gets). Each row printed as it is measured, in
+// case the run is cut short.
+std::vector<Result> dense_beds(const Options& o, double bw) {
+  std::vector<Result> results;
+  for (const Model& m : kModels)
+    for (long n : o.sizes) {
+      const Bed bed = fcc_bed(n, kDiameter, 10, 0.0, 1);
+      results.push_back(measure(m, bed, kDiameter, kDt, o.budget, bw));
+      const Result& r = results.back();
+      std::fprintf(stderr,
+                   "%s N=%ld: %.3e particle-steps/s, E %.2f, C %.2f, %.0f B/particle-step, "
+                   "%.1f%% of %.0f GB/s, %ld rebuilds in %ld steps\n",
+                   m.name, r.n, r.rate, r.E, r.C, r.bytes, 100 * r.frac, bw / 1e9, r.builds,
+                   r.steps);
+    }
+  for (long n : o.sizes)
+    if (n == 1000000) {
+      setenv("PSTAC_CUDA_GENERIC_LAWS", "1", 1);
+      const Bed bed = fcc_bed(n, kDiameter, 10, 0.0, 1);
+      results.push_back(measure(kModels[0], bed, kDiameter, kDt, o.budget, bw));
+      results.back().model += ", generic kernel";
+      unsetenv("PSTAC_CUDA_GENERIC_LAWS");
+    }
+  return results;
+}
+
+// Phase "DEM-Engine bed" at each --deme N.
+std::vector<Result> deme_beds(const Options& o, double bw) {
+  std::vector<Result> deme;
+  for (long n : o.deme_sizes) {
+    deme.push_back(measure_deme(lattice_box_bed(n, kDiameter, 2.1e-3), kDiameter, bw));
+    const Result& r = deme.back();
+    std::fprintf(stderr,
+                 "DEM-Engine bed N=%ld: %.3e particle-steps/s (1000 steps, %.3f s), E %.2f, C "
+                 "%.2f, %ld rebuilds, %.0f B/particle on the device\n",
+                 r.n, r.rate, 1000.0 * r.n / r.rate, r.E, r.C, r.builds, r.device_bytes);
+  }
+  return deme;
+}
+
+// Phase "rheometer bed": 1.3 M spheres of 0.5 mm in a 50 mm vessel (the rheometer's size; the
+// blade mesh is not on the device yet, so this is the dense bed alone).
+Result rheometer_bed(const Options& o, double bw) {
+  const double dr = 0.5e-3;
+  const Bed bed = fcc_bed(1300000, dr, 0, 25e-3, 2);
+  Result rheo = measure(kModels[0], bed, dr, kDt * 0.25, o.budget, bw);
+  std::fprintf(stderr, "rheometer bed N=%ld: %.3e particle-steps/s\n", rheo.n, rheo.rate);
+  return rheo;
+}
+
+// The markdown report of the phases' results.
+class Report {
+public:
+  Report(const std::string& card, double bw) {
+    char date[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    md_ += "# GPU benchmark: dense beds on " + card + " (" + date + ")\n\n";
+    add("Measured copy bandwidth (copy kernel, 2 GiB, read + write): %.0f GB/s. Double "
+        "precision throughout.\n\n",
+        bw / 1e9);
+  }
+  template <class... A> void add(const char* fmt, A... args) {
+    char line[512];
+    std::snprintf(line, sizeof line, fmt, args...);
+    md_ += line;
+  }
+  void text(const std::string& t) { md_ += t; }
+  void table(const std::vector<Result>& rows) {
+    md_ += "| model | N | particle-steps/s | spread | steps timed | rebuilds | list "
+           "entries/particle | contacts/particle | bytes/particle-step | bandwidth reached | "
+           "fraction of copy bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Result& r : rows)
+      add("| %s | %ld | %.3e | %.1f%% | %ld | %ld | %.2f | %.2f | %.0f | %.0f GB/s | %.1f%% |\n",
+          r.model.c_str(), r.n, r.rate, 100 * r.spread, r.steps, r.builds, r.E, r.C, r.bytes,
+          r.rate * r.bytes / 1e9, 100 * r.frac);
+  }
+  // Memory: what the largest bed of each model took, and how many particles the free memory
+  // would hold at that rate (fixed costs included in the rate, so this errs low).
+  void memory(const std::vector<Result>& results) {
+    text("\n## Memory per particle (after the first neighbour build)\n\n"
+         "Device: the drop in free device memory (cudaMemGetInfo) over set-up, upload and the "
+         "first 200 steps, over N; host: the growth of the process's heap in use (mallinfo2) "
+         "over the same (the bed's own input copy, made before, not counted). Temporary buffers "
+         "freed by then (the sort's) are not counted. Largest bed: the free device memory "
+         "before the run over the device bytes per particle.\n\n"
+         "| model | N | device bytes/particle | host bytes/particle | largest N on this card |\n"
+         "|---|---|---|---|---|\n");
+    for (const Model& m : kModels) {
+      const Result* big = nullptr;
+      for (const Result& r : results)
+        if (r.model == m.name && (!big || r.n > big->n)) big = &r;
+      if (!big || big->device_bytes <= 0.0) continue;
+      add("| %s | %ld | %.0f | %.0f | %.3g |\n", big->model.c_str(), big->n, big->device_bytes,
+          big->host_bytes, big->free_before / big->device_bytes);
+      std::fprintf(stderr, "%s memory at N=%ld: %.0f B/particle on the device, %.0f on the host\n",
+                   m.name, big->n, big->device_bytes, big->host_bytes);
+    }
+  }
+  void deme(const std::vector<Result>& rows) {
+    text("\n## DEM-Engine's comparison bed\n\n"
+         "N spheres of 2 mm (2500 kg/m3, E = 10 MPa, nu = 0.3), Hertz-Mindlin with friction 0.3 "
+         "and restitution 0.8 (Tsuji damping; Mindlin's tangential spring, its dashpot the "
+         "normal one's coefficient), rotation on, on a cubic lattice of 2.1 mm (n x n x n) at "
+         "rest in a closed box of six planes, falling under gravity; dt 2 us, 2500 steps "
+         "(0.005 s) of settling, then 1000 steps timed as one stretch (host clock around "
+         "DeviceDem::run). Generic-law kernel (Hertz). DEM-Engine itself: not timed in this "
+         "run (docs/benchmarks.md says how).\n\n");
+    table(rows);
+  }
+  void rheometer(const Result& rheo) {
+    text("\n## Rheometer-scale bed (thesis: 1.3 M particles, 5.7e11 particle-steps, 43.75 h on "
+         "a GTX 970)\n\nDense bed alone (the blade mesh is not on the device yet): 0.5 mm "
+         "spheres in a 50 mm cylindrical vessel with a floor, thesis model.\n\n");
+    table({rheo});
+    add("\n%.0f steps/s at N = %ld: 5.7e11 particle-steps take %.1f min (thesis: 43.75 h on a "
+        "GTX 970, %.0fx faster).\n",
+        rheo.rate / rheo.n, rheo.n, 5.7e11 / rheo.rate / 60.0,
+        43.75 * 3600.0 / (5.7e11 / rheo.rate));
+  }
+  // Prints the report and writes it to `path` (if given); false when it cannot be written.
+  bool write(const std::string& path) const {
+    std::printf("%s", md_.c_str());
+    if (path.empty()) return true;
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "gpu_bench: cannot write %s\n", path.c_str());
+      return false;
+    }
+    std::fputs(md_.c_str(), f);
+    std::fclose(f);
+    return true;
+  }
+
+private:
+  std::string md_;
+};
+
+} // namespace
+
+// Phases: options, the card and its copy bandwidth, the DEM-Engine bed, the dense beds, the
+// rheometer-scale bed, the report.
+int main(int argc, char** argv) {
+  Options o;
+  if (!parse_options(argc, argv, o)) return 2;
   if (cuda::device_count() == 0) {
     std::fprintf(stderr, "gpu_bench: no CUDA device visible\n");
     return 77;
@@ -293,138 +453,12 @@ int main(int argc, char** argv) {
   const std::string card = cuda::device_description(0);
   const double bw = cuda::copy_bandwidth(std::size_t{2} << 30);
   std::fprintf(stderr, "%s: copy bandwidth %.0f GB/s\n", card.c_str(), bw / 1e9);
-  const double d = 2e-3, dt = 3e-5;
-  const Model models[] = {{"thesis (slider, rotation off)", dem::TangentialLaw::Slider, false},
-                          {"history (spring, rotation on)", dem::TangentialLaw::History, true}};
-  if (deme_only) {
-    sizes.clear();
-    rheometer = false;
-  }
-  std::vector<Result> results;
-  std::vector<Result> deme;
-  for (long n : deme_sizes) {
-    deme.push_back(measure_deme(lattice_box_bed(n, d, 2.1e-3), d, bw));
-    const Result& r = deme.back();
-    std::fprintf(stderr,
-                 "DEM-Engine bed N=%ld: %.3e particle-steps/s (1000 steps, %.3f s), E %.2f, C "
-                 "%.2f, %ld rebuilds, %.0f B/particle on the device\n",
-                 r.n, r.rate, 1000.0 * r.n / r.rate, r.E, r.C, r.builds, r.device_bytes);
-  }
-  for (const Model& m : models)
-    for (long n : sizes) {
-      const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
-      results.push_back(measure(m, bed, d, dt, budget, bw));
-      const Result& r = results.back();
-      // Each row as soon as it is measured, in case the run is cut short.
-      std::fprintf(stderr,
-                   "%s N=%ld: %.3e particle-steps/s, E %.2f, C %.2f, %.0f B/particle-step, "
-                   "%.1f%% of %.0f GB/s, %ld rebuilds in %ld steps\n",
-                   m.name, r.n, r.rate, r.E, r.C, r.bytes, 100 * r.frac, bw / 1e9, r.builds,
-                   r.steps);
-    }
-  // The same model through the kernel compiled for every law (what a run mixing laws gets).
-  for (long n : sizes)
-    if (n == 1000000 && !deme_only) {
-      setenv("PSTAC_CUDA_GENERIC_LAWS", "1", 1);
-      const Bed bed = fcc_bed(n, d, 10, 0.0, 1);
-      results.push_back(measure(models[0], bed, d, dt, budget, bw));
-      results.back().model += ", generic kernel";
-      unsetenv("PSTAC_CUDA_GENERIC_LAWS");
-    }
-  Result rheo;
-  if (rheometer) {
-    // 1.3 M spheres of 0.5 mm in a 50 mm vessel (the rheometer's size; the blade mesh is not
-    // on the device yet, so this is the dense bed alone).
-    const double dr = 0.5e-3;
-    const Bed bed = fcc_bed(1300000, dr, 0, 25e-3, 2);
-    rheo = measure(models[0], bed, dr, dt * 0.25, budget, bw);
-    std::fprintf(stderr, "rheometer bed N=%ld: %.3e particle-steps/s\n", rheo.n, rheo.rate);
-  }
-
-  char date[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  std::string md;
-  char line[512];
-  md += "# GPU benchmark: dense beds on " + card + " (" + date + ")\n\n";
-  std::snprintf(line, sizeof line,
-                "Measured copy bandwidth (copy kernel, 2 GiB, read + write): %.0f GB/s. "
-                "Double precision throughout.\n\n",
-                bw / 1e9);
-  md += line;
-  md += "| model | N | particle-steps/s | spread | steps timed | rebuilds | list entries/particle "
-        "| contacts/particle | bytes/particle-step | bandwidth reached | fraction of copy "
-        "bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  auto row = [&](const Result& r) {
-    std::snprintf(line, sizeof line,
-                  "| %s | %ld | %.3e | %.1f%% | %ld | %ld | %.2f | %.2f | %.0f | %.0f GB/s | "
-                  "%.1f%% |\n",
-                  r.model.c_str(), r.n, r.rate, 100 * r.spread, r.steps, r.builds, r.E, r.C,
-                  r.bytes, r.rate * r.bytes / 1e9, 100 * r.frac);
-    md += line;
-  };
-  for (const Result& r : results) row(r);
-  if (!deme.empty()) {
-    md += "\n## DEM-Engine's comparison bed\n\n"
-          "N spheres of 2 mm (2500 kg/m3, E = 10 MPa, nu = 0.3), Hertz-Mindlin with friction 0.3 "
-          "and restitution 0.8 (Tsuji damping; Mindlin's tangential spring, its dashpot the "
-          "normal one's coefficient), rotation on, on a cubic lattice of 2.1 mm (n x n x n) at "
-          "rest in a closed box of six planes, falling under gravity; dt 2 us, 2500 steps "
-          "(0.005 s) of settling, then 1000 steps timed as one stretch (host clock around "
-          "DeviceDem::run). Generic-law kernel (Hertz). DEM-Engine itself: not timed in this "
-          "run (docs/benchmarks.md says how).\n\n"
-          "| model | N | particle-steps/s | spread | steps timed | rebuilds | list "
-          "entries/particle | contacts/particle | bytes/particle-step | bandwidth reached | "
-          "fraction of copy bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const Result& r : deme) row(r);
-  }
-  // Memory: what the largest bed of each model took, and how many particles the free memory
-  // would hold at that rate (fixed costs included in the rate, so this errs low).
-  md += "\n## Memory per particle (after the first neighbour build)\n\n"
-        "Device: the drop in free device memory (cudaMemGetInfo) over set-up, upload and the "
-        "first 200 steps, over N; host: the growth of the process's heap in use (mallinfo2) over "
-        "the same (the bed's own input copy, made before, not counted). "
-        "Temporary buffers freed by then (the sort's) are not counted. Largest bed: the free "
-        "device memory before the run over the device bytes per particle.\n\n"
-        "| model | N | device bytes/particle | host bytes/particle | largest N on this card |\n"
-        "|---|---|---|---|---|\n";
-  for (const Model& m : models) {
-    const Result* big = nullptr;
-    for (const Result& r : results)
-      if (r.model == m.name && (!big || r.n > big->n)) big = &r;
-    if (!big || big->device_bytes <= 0.0) continue;
-    std::snprintf(line, sizeof line, "| %s | %ld | %.0f | %.0f | %.3g |\n", big->model.c_str(),
-                  big->n, big->device_bytes, big->host_bytes, big->free_before / big->device_bytes);
-    md += line;
-    std::fprintf(stderr, "%s memory at N=%ld: %.0f B/particle on the device, %.0f on the host\n",
-                 m.name, big->n, big->device_bytes, big->host_bytes);
-  }
-  if (rheometer) {
-    md += "\n## Rheometer-scale bed (thesis: 1.3 M particles, 5.7e11 particle-steps, 43.75 h "
-          "on a GTX 970)\n\n";
-    md += "Dense bed alone (the blade mesh is not on the device yet): 0.5 mm spheres in a 50 mm "
-          "cylindrical vessel with a floor, thesis model.\n\n";
-    md += "| model | N | particle-steps/s | spread | steps timed | rebuilds | list "
-          "entries/particle | contacts/particle | bytes/particle-step | bandwidth reached | "
-          "fraction of copy bandwidth |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-    row(rheo);
-    const double steps_s = rheo.rate / rheo.n;
-    std::snprintf(line, sizeof line,
-                  "\n%.0f steps/s at N = %ld: 5.7e11 particle-steps take %.1f min (thesis: "
-                  "43.75 h on a GTX 970, %.0fx faster).\n",
-                  steps_s, rheo.n, 5.7e11 / rheo.rate / 60.0,
-                  43.75 * 3600.0 / (5.7e11 / rheo.rate));
-    md += line;
-  }
-  std::printf("%s", md.c_str());
-  if (!out_path.empty()) {
-    FILE* f = std::fopen(out_path.c_str(), "w");
-    if (!f) {
-      std::fprintf(stderr, "gpu_bench: cannot write %s\n", out_path.c_str());
-      return 1;
-    }
-    std::fputs(md.c_str(), f);
-    std::fclose(f);
-  }
-  return 0;
+  const std::vector<Result> deme = deme_beds(o, bw);
+  const std::vector<Result> results = dense_beds(o, bw);
+  Report report(card, bw);
+  report.table(results);
+  if (!deme.empty()) report.deme(deme);
+  report.memory(results);
+  if (o.rheometer) report.rheometer(rheometer_bed(o, bw));
+  return report.write(o.out_path) ? 0 : 1;
 }
