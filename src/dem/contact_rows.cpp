@@ -19,12 +19,6 @@ void ContactRows::permute(const std::vector<std::int32_t>& order) {
   *this = std::move(out);
 }
 
-bool at_rest(const ContactHistory& h) {
-  return h.tangential.x == 0.0 && h.tangential.y == 0.0 && h.tangential.z == 0.0 &&
-         h.rolling.x == 0.0 && h.rolling.y == 0.0 && h.rolling.z == 0.0 && h.microslip.x == 0.0 &&
-         h.microslip.y == 0.0 && h.microslip.z == 0.0;
-}
-
 void restore_history(const ContactRows& saved, const NeighborList& list, const ParticleStore& p,
                      std::vector<ContactHistory>& entries) {
   entries.assign(list.entry_count(), ContactHistory{});

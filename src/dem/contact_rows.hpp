@@ -35,7 +35,12 @@ private:
   std::vector<ContactHistory> hist_;
 };
 
-bool at_rest(const ContactHistory& h);
+// Whether a spring is all zero (nothing to keep).
+inline bool at_rest(const ContactHistory& h) {
+  return h.tangential.x == 0.0 && h.tangential.y == 0.0 && h.tangential.z == 0.0 &&
+         h.rolling.x == 0.0 && h.rolling.y == 0.0 && h.rolling.z == 0.0 && h.microslip.x == 0.0 &&
+         h.microslip.y == 0.0 && h.microslip.z == 0.0;
+}
 
 // entries[k] for every list entry: the saved history of that (row, partner gid), else zero.
 // Row i of `saved` belongs to particle i of the list; both rows ascend by gid (a merge).

@@ -79,27 +79,45 @@ void NeighborList::build(const ParticleStore& p, std::size_t owned,
   const auto& start = grid_.start();
   const auto& order = grid_.order();
   const auto& cellix = grid_.cell_index();
+  // Positions, radii and gids in cell order: a cell row (three cells along x) is one
+  // contiguous range, read without the gather through `order`.
+  sorted_x_.resize(n);
+  sorted_r_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    sorted_x_[k] = xs_[order[k]];
+    sorted_r_[k] = p.radius[order[k]];
+  }
+  const int nx = grid_.dims(0), ny = grid_.dims(1), nz = grid_.dims(2);
+  entry_gid_.clear();
   for (std::size_t i = 0; i < owned; ++i) {
     offsets[i] = static_cast<std::int32_t>(neighbors.size());
     const Vec3 xi = xs_[i];
     const double ri = p.radius[i];
-    grid_.for_each_adjacent(cellix[i], [&](int c) {
-      for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
-        const std::int32_t j = order[k];
-        if (j == static_cast<std::int32_t>(i)) continue;
-        // (r_i + r_j) + skin: the same bits from either side, so (i, j) and (j, i) are
-        // listed together and every owned pair has its reverse entry.
-        const double cut = (ri + p.radius[j]) + skin;
-        if (norm2(xi - xs_[j]) >= cut * cut) continue;
-        neighbors.push_back(j);
+    const int c = cellix[i];
+    const int cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx - 1);
+    row_.clear();
+    for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz - 1); ++z)
+      for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y) {
+        const int base = nx * (y + ny * z);
+        for (std::int32_t k = start[base + x0]; k < start[base + x1 + 1]; ++k) {
+          // (r_i + r_j) + skin: the same bits from either side, so (i, j) and (j, i) are
+          // listed together and every owned pair has its reverse entry.
+          const double cut = (ri + sorted_r_[k]) + skin;
+          if (norm2(xi - sorted_x_[k]) >= cut * cut) continue;
+          const std::int32_t j = order[k];
+          if (j != static_cast<std::int32_t>(i)) row_.push_back({p.gid[j], j});
+        }
       }
-    });
-    std::sort(neighbors.begin() + offsets[i], neighbors.end(),
-              [&](std::int32_t a, std::int32_t b) { return p.gid[a] < p.gid[b]; });
-    split[i] = static_cast<std::int32_t>(
-        std::upper_bound(neighbors.begin() + offsets[i], neighbors.end(), p.gid[i],
-                         [&](std::int64_t g, std::int32_t a) { return g < p.gid[a]; }) -
-        neighbors.begin());
+    std::sort(row_.begin(), row_.end(),
+              [](const RowEntry& a, const RowEntry& b) { return a.gid < b.gid; });
+    std::int32_t below = 0;
+    for (const RowEntry& e : row_) {
+      neighbors.push_back(e.index);
+      entry_gid_.push_back(e.gid);
+      below += e.gid < p.gid[i];
+    }
+    split[i] = offsets[i] + below;
   }
   offsets[owned] = static_cast<std::int32_t>(neighbors.size());
   // Rows ascend by gid: find each owned partner's entry for us by binary search.
@@ -108,19 +126,22 @@ void NeighborList::build(const ParticleStore& p, std::size_t owned,
     for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const std::int32_t j = neighbors[k];
       if (static_cast<std::size_t>(j) >= owned) continue;
-      const auto first = neighbors.begin() + offsets[j], last = neighbors.begin() + offsets[j + 1];
-      const auto it = std::lower_bound(
-          first, last, p.gid[i], [&](std::int32_t a, std::int64_t g) { return p.gid[a] < g; });
-      if (it != last && *it == static_cast<std::int32_t>(i))
-        reverse[k] = static_cast<std::int32_t>(it - neighbors.begin());
+      const auto first = entry_gid_.begin() + offsets[j],
+                 last = entry_gid_.begin() + offsets[j + 1];
+      const auto it = std::lower_bound(first, last, p.gid[i]);
+      if (it != last && *it == p.gid[i])
+        reverse[k] = static_cast<std::int32_t>(it - entry_gid_.begin());
     }
   eval.clear();
   eval_offsets.assign(owned + 1, 0);
+  max_eval_row_ = 0;
   for (std::size_t i = 0; i < owned; ++i) {
     eval_offsets[i] = static_cast<std::int32_t>(eval.size());
     for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k)
       if (k >= split[i] || static_cast<std::size_t>(neighbors[k]) >= owned || reverse[k] < 0)
         eval.push_back(k);
+    max_eval_row_ =
+        std::max(max_eval_row_, static_cast<std::int32_t>(eval.size()) - eval_offsets[i]);
   }
   eval_offsets[owned] = static_cast<std::int32_t>(eval.size());
 }

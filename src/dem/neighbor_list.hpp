@@ -63,11 +63,21 @@ public:
   long builds = 0;
 
   std::size_t entry_count() const { return neighbors.size(); }
+  // The longest row of `eval` (what a force loop's per-row scratch must hold).
+  std::int32_t max_eval_row() const { return max_eval_row_; }
   std::size_t rows() const { return offsets.empty() ? 0 : offsets.size() - 1; }
 
 private:
+  std::int32_t max_eval_row_ = 0;
   CellGrid grid_;
-  std::vector<Vec3> xs_;
+  std::vector<Vec3> xs_, sorted_x_;
+  std::vector<double> sorted_r_;
+  struct RowEntry {
+    std::int64_t gid;
+    std::int32_t index;
+  };
+  std::vector<RowEntry> row_;
+  std::vector<std::int64_t> entry_gid_; // gid of each entry's partner
 };
 
 template <class Fn> void CellGrid::for_each_adjacent(int c, Fn&& fn) const {

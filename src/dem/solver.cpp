@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "dem/contact/contact_law.hpp"
+#include "dem/contact_rows.hpp"
 #include "dem/integrator.hpp"
 
 #include <algorithm>
@@ -38,102 +39,6 @@ void Solver::compute_forces() {
   for (auto& c : contributors_) c->add_forces(particles, owned_, settings_.dt);
 }
 
-template <bool History> void Solver::pair_forces() {
-  // Pass 1 evaluates each touching pair once, seen from its particle with the lower global
-  // id, and writes what each side receives into that side's row entry. A pair with a ghost
-  // is evaluated on both ranks, by the same formula on the same bits: the separation is
-  // (x_lo - x_hi) + (image_lo - image_hi) with every position its owner's bits. Pass 2 sums
-  // each row in global-id order. So a particle's force does not depend on the rank count,
-  // and a pair of owned particles costs one contact evaluation, not two.
-  auto& P = particles;
-  const int nm = materials_.count();
-  const double dt = settings_.dt;
-  const std::size_t n = owned_.size();
-  const auto& nb = list_.neighbors;
-  const auto& rev = list_.reverse;
-  entry_force_.resize(nb.size());
-  entry_torque_.resize(nb.size());
-  // Only touching entries are written; the flags (one byte each) tell pass 2 which.
-  touching_.assign(nb.size(), 0);
-  ContactHistory scratch;
-  touching_rows_.assign(n, 0);
-  const auto& eval = list_.eval;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t split = list_.split[i]; // entries from here have higher-gid partners
-    for (std::int32_t e = list_.eval_offsets[i]; e < list_.eval_offsets[i + 1]; ++e) {
-      const std::int32_t k = eval[e];
-      const std::int32_t j = nb[k];
-      const bool i_low = k >= split;
-      const bool j_owned = static_cast<std::size_t>(j) < n;
-      const std::size_t lo = i_low ? i : j, hi = i_low ? j : i;
-      const std::int32_t k_hi = i_low ? rev[k] : -1; // hi's entry when hi is owned here
-      // (x_lo - x_hi) + (image_lo - image_hi); i is owned (image 0), so only a ghost j adds
-      // its image: the same value on every rank count (an owned pair's +0 changes nothing).
-      Vec3 dx = P.x[lo] - P.x[hi];
-      if (!j_owned) dx += i_low ? -image_[j] : image_[j];
-      const double rs = P.radius[lo] + P.radius[hi];
-      const double d2 = norm2(dx);
-      const bool fixed = (P.flags[lo] & kFixed) && (P.flags[hi] & kFixed);
-      if (d2 >= rs * rs || fixed) {
-        if constexpr (History) {
-          if (d2 >= rs * rs) {
-            pair_history_[k] = {};
-            if (k_hi >= 0) pair_history_[k_hi] = {};
-          }
-        }
-        continue;
-      }
-      const PairParams& pp = materials_.pairs[P.material[lo] * nm + P.material[hi]];
-      if (!pp.defined) throw_undefined_pair(P.material[lo], P.material[hi]);
-      const double dist = std::sqrt(d2);
-      const ContactInput c =
-          sphere_sphere_contact(dx, dist, P.radius[lo], P.radius[hi], P.mass[lo], P.mass[hi],
-                                P.v[lo], P.v[hi], P.w[lo], P.w[hi], dt);
-      // Without history laws the per-pair state is never read: use a scratch copy.
-      ContactHistory& h = History ? pair_history_[k] : (scratch = {});
-      const ContactOutput out = contact_force(pp, c, h);
-      const double a_lo = P.radius[lo] - 0.5 * c.overlap;
-      const double a_hi = P.radius[hi] - 0.5 * c.overlap;
-      const Vec3 f_hi = -out.force;
-      const Vec3 t_hi = out.torque_t * (a_hi / a_lo) - out.torque_r;
-      touching_[k] = 1;
-      ++touching_rows_[i];
-      if (i_low) {
-        entry_force_[k] = out.force;
-        entry_torque_[k] = out.torque_t + out.torque_r;
-        if (k_hi >= 0) {
-          touching_[k_hi] = 1;
-          ++touching_rows_[j];
-          entry_force_[k_hi] = f_hi;
-          entry_torque_[k_hi] = t_hi;
-          if constexpr (History) pair_history_[k_hi] = h; // both rows carry the spring
-        }
-      } else {
-        entry_force_[k] = f_hi;
-        entry_torque_[k] = t_hi;
-      }
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (touching_rows_[i] == 0) continue; // nothing to add (a free particle)
-    Vec3 fi = P.f[i], ti = P.t[i];
-    for (std::int32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
-      if (!touching_[k]) continue;
-      fi += entry_force_[k];
-      ti += entry_torque_[k];
-    }
-    P.f[i] = fi;
-    P.t[i] = ti;
-  }
-}
-
-void Solver::throw_undefined_pair(int a, int b) const {
-  const std::string& na = materials_.materials[a].name;
-  const std::string& nb = materials_.materials[b].name;
-  throw InputError("materials '" + na + "' and '" + nb + "' touch but no [contact." + na + "." +
-                   nb + "] section is given");
-}
-
 void Solver::wall_forces_on_owned() {
   auto& P = particles;
   const std::size_t nw = walls_.size();
@@ -147,7 +52,9 @@ void Solver::wall_forces_on_owned() {
       WallContact wc;
       ContactHistory& h = wall_history_[i * nw + w];
       if (!wall_contact(wall, P.x[i], P.radius[i], wc)) {
-        h = {};
+        // Most particles touch no wall: reading a spring that is already zero costs less
+        // than writing it (no law keeps one: never read at all).
+        if (need_history_ && !at_rest(h)) h = {};
         continue;
       }
       const PairParams& pp = materials_.pairs[P.material[i] * nm + wall.material];

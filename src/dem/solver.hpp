@@ -128,7 +128,10 @@ public:
   std::size_t halo_words_per_step() const { return halo_.words_sent(); }
   // Contact history of owned particle i's row (partner gids ascending), e.g. for checkpoints.
   const NeighborList& neighbor_list() const { return list_; }
-  const std::vector<ContactHistory>& pair_history() const { return pair_history_; }
+  const std::vector<ContactHistory>& pair_history() const {
+    sync_springs();
+    return pair_history_;
+  }
   const std::vector<ContactHistory>& wall_history() const { return wall_history_; }
   // The owned particles' pair springs as rows (in owned_indices() order, the order of
   // dem::owned_particles) and their wall springs (owned-major), as adopt_particles takes them.
@@ -154,7 +157,13 @@ public:
   void finish_step(bool rebuild_now);
   void update_ghosts(); // owners' x, v, ω to their ghosts (collective)
   const Halo& halo() const { return halo_; }
-  std::vector<ContactHistory>& pair_history() { return pair_history_; }
+  // Writable: whoever writes springs (the GPU path handing them back) makes the force loop
+  // recompute which entries hold one.
+  std::vector<ContactHistory>& pair_history() {
+    sync_springs();
+    springs_known_ = false;
+    return pair_history_;
+  }
   std::vector<ContactHistory>& wall_history() { return wall_history_; }
   const std::vector<Vec3>& images() const { return image_; }
   // This rank's force on each wall during the last step (not reduced over ranks).
@@ -175,9 +184,11 @@ private:
 
   // solver.cpp
   void compute_forces();
-  template <bool History> void pair_forces();
-  [[noreturn]] void throw_undefined_pair(int a, int b) const;
   void wall_forces_on_owned();
+  // solver_pair_forces.cpp
+  template <bool History> void pair_forces();
+  void add_low_shares();
+  [[noreturn]] void throw_undefined_pair(int a, int b) const;
 
   MPI_Comm comm_;
   int rank_ = 0, nranks_ = 1;
@@ -188,10 +199,26 @@ private:
   std::vector<Inserter> inserters_;
   std::vector<std::unique_ptr<ForceContributor>> contributors_;
   NeighborList list_;
-  std::vector<ContactHistory> pair_history_;     // one per list entry
-  std::vector<Vec3> entry_force_, entry_torque_; // what each row entry gives its particle
-  std::vector<std::uint8_t> touching_;           // whether that entry is a contact now
-  std::vector<std::int32_t> touching_rows_;      // contacts per owned particle now
+  // One per list entry. A pair of two owned particles keeps its spring in both rows; during
+  // the steps only the lower-gid row's copy is current, and sync_springs() brings the other
+  // up to date before anyone reads the rows (mutable: readers of a const solver sync too).
+  mutable std::vector<ContactHistory> pair_history_;
+  mutable bool springs_synced_ = true;
+  void sync_springs() const;
+  // Per entry: whether its spring may be non-zero (a zero one need not be reset when the
+  // pair is apart, which saves writing every apart entry's spring each step).
+  std::vector<std::uint8_t> spring_set_;
+  bool springs_known_ = false; // spring_set_ describes pair_history_
+  struct LowShare {
+    Vec3 force, torque;
+  };
+  std::vector<LowShare> low_share_;        // what a low-part row entry gives its particle
+  std::vector<std::uint8_t> low_touching_; // whether that entry is a contact now
+  std::vector<std::int32_t> low_contacts_; // contacts with lower-gid partners per row now
+  struct BatchEntry {
+    std::int32_t entry, row;
+  };
+  std::vector<BatchEntry> batch_; // the force loop's contacts in a block of rows
   std::vector<Vec3> image_;  // periodic shift of each local particle (ghost images; 0 if owned)
   ContactRows saved_rows_;   // between unpacking and the list rebuild
   ContactRows pending_rows_; // appended (restored) particles' rows

@@ -108,7 +108,20 @@ void Solver::save_rows(std::size_t i, std::vector<std::int64_t>& partners,
   }
 }
 
+void Solver::sync_springs() const {
+  if (springs_synced_) return;
+  const std::size_t owned = list_.rows();
+  for (std::size_t i = 0; i < owned; ++i)
+    for (std::int32_t k = list_.offsets[i]; k < list_.split[i]; ++k) {
+      const std::int32_t k_lo = list_.reverse[k]; // the lower-gid partner's entry for i
+      if (static_cast<std::size_t>(list_.neighbors[k]) < owned && k_lo >= 0)
+        pair_history_[k] = pair_history_[k_lo];
+    }
+  springs_synced_ = true;
+}
+
 void Solver::owned_histories(ContactRows& rows, std::vector<ContactHistory>& walls) const {
+  sync_springs();
   rows.clear();
   std::vector<std::int64_t> partners;
   std::vector<ContactHistory> row;
@@ -123,6 +136,7 @@ void Solver::owned_histories(ContactRows& rows, std::vector<ContactHistory>& wal
 }
 
 void Solver::rebuild() {
+  sync_springs(); // the rows are saved from here on
   const std::size_t nw = walls_.size();
   // The owned particles: slots [0, owned) and any appended since the last rebuild (inserted,
   // added directly or restored), whose wall and pair histories come from pending_*.
@@ -169,6 +183,7 @@ void Solver::rebuild() {
 
   list_.build(particles, owned_.size(), image_);
   if (need_history_) restore_history(saved_rows_, list_, particles, pair_history_);
+  springs_known_ = false;
   saved_rows_.clear();
   x_at_build_.assign(particles.x.begin(), particles.x.begin() + owned_.size());
   n_local_built_ = particles.size();

@@ -14,10 +14,11 @@ namespace pstac::dem {
 
 // Builds the contact of sphere i (x_i, r_i) with sphere j; overlap <= 0 means no contact.
 // n points from j to i; the contact point sits at distance r - δ/2 from each centre.
-PSTAC_HD ContactInput sphere_sphere_contact(const Vec3& dx /* x_i - x_j */, double dist, double r_i,
-                                            double r_j, double m_i, double m_j, const Vec3& v_i,
-                                            const Vec3& v_j, const Vec3& w_i, const Vec3& w_j,
-                                            double dt) {
+PSTAC_HD_ALWAYS_INLINE ContactInput sphere_sphere_contact(const Vec3& dx /* x_i - x_j */,
+                                                          double dist, double r_i, double r_j,
+                                                          double m_i, double m_j, const Vec3& v_i,
+                                                          const Vec3& v_j, const Vec3& w_i,
+                                                          const Vec3& w_j, double dt) {
   ContactInput c;
   c.n = dx / dist;
   c.overlap = r_i + r_j - dist;
@@ -59,8 +60,8 @@ PSTAC_HD ContactInput sphere_wall_contact(const Vec3& n, double overlap, double 
 // freely. (JKR-based models, e.g. Thornton's, raise the limit to μ(fn + 2 Fc) instead; that
 // is not done here.) At zero strength each extension leaves the thesis model's output
 // bit-identical: the extension's code is skipped, not evaluated with zeros.
-PSTAC_HD ContactOutput contact_force(const PairParams& p, const ContactInput& c,
-                                     ContactHistory& h) {
+PSTAC_HD_ALWAYS_INLINE ContactOutput contact_force(const PairParams& p, const ContactInput& c,
+                                                   ContactHistory& h) {
   const double v_n = dot(c.v_rel, c.n);
   const Vec3 v_t = c.v_rel - c.n * v_n;
 
