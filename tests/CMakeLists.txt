@@ -1,9 +1,11 @@
 # Unit tests (label unit), MPI tests (label mpi, at 1, 2 and 4 ranks) and CLI tests.
 include(Catch)
 
-# Open MPI refuses root without these; CI runs as root on 2 cores.
+# Open MPI refuses root without these; CI runs as root on 2 cores. PMIx's munge security
+# plugin retries a munge socket for 2.3 s on every MPI start where munge is installed but
+# not running (this machine, CI): the tests start MPI hundreds of times, so it is left out.
 set(PSTAC_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-    OMPI_MCA_rmaps_base_oversubscribe=1 PSTAC_PYTHON=/usr/bin/python3)
+    OMPI_MCA_rmaps_base_oversubscribe=1 PMIX_MCA_psec=^munge PSTAC_PYTHON=/usr/bin/python3)
 set(PSTAC_TEST_ENV ${PSTAC_TEST_ENV} PARENT_SCOPE)
 set(PSTAC_MPIEXEC ${MPIEXEC_EXECUTABLE} --oversubscribe)
 set(PSTAC_MPIEXEC ${PSTAC_MPIEXEC} PARENT_SCOPE)
