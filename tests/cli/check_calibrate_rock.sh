@@ -11,6 +11,7 @@ set -uo pipefail
 exe=$1 src=$2 work=$3
 mpiexec=${PSTAC_MPIEXEC:-mpirun}
 py=${PSTAC_PYTHON:-/usr/bin/python3}
+export PYTHONPATH="$src/tests/cli${PYTHONPATH:+:$PYTHONPATH}" # checks.py
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -33,11 +34,7 @@ rc=$?
   { echo "FAIL  the avatar's test: $(tail -3 avatar.log)"; fail=1; }
 "$py" - <<'PY' || fail=1
 import json, re
-ok = True
-def check(cond, text):
-    global ok
-    ok &= bool(cond)
-    print(("PASS" if cond else "FAIL") + "  " + text)
+from checks import check, finish
 c = json.load(open("study/calibration.json"))
 check(c["converged"], f"converged after {c['evaluations']} trials: {c['message']}")
 err = c["response"] / 0.12 - 1.0
@@ -53,6 +50,6 @@ a = json.load(open("study/avatar-test/summary.json"))["point_load"]
 err = a["failure_load_N"] / 0.12 - 1.0
 check(a["failed"] and abs(err) <= 0.10,
       f"the avatar's own test: P {a['failure_load_N']:.4g} N ({err:+.1%}, tolerance 10 %)")
-raise SystemExit(0 if ok else 1)
+finish()
 PY
 exit $fail

@@ -9,6 +9,7 @@ set -uo pipefail
 exe=$1 src=$2 work=$3
 mpiexec=${PSTAC_MPIEXEC:-mpirun}
 py=${PSTAC_PYTHON:-/usr/bin/python3}
+export PYTHONPATH="$src/tests/cli${PYTHONPATH:+:$PYTHONPATH}" # checks.py
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -26,11 +27,7 @@ fail=0
   { echo "FAIL  drilling with an STL bit: $(tail -3 stl.log)"; fail=1; }
 "$py" - <<'PY' || fail=1
 import csv, json, math
-ok = True
-def check(cond, text):
-    global ok
-    ok &= bool(cond)
-    print(("PASS" if cond else "FAIL") + "  " + text)
+from checks import check, finish
 s = json.load(open("drill/summary.json"))
 d = {k[len("drilling."):]: v for k, v in s.items() if k.startswith("drilling.")} or s["drilling"]
 rows = list(csv.DictReader(l for l in open("drill/drilling.csv") if not l.startswith("#")))
@@ -57,7 +54,7 @@ t = {k[len("drilling."):]: v for k, v in t.items() if k.startswith("drilling.")}
 rows = list(csv.DictReader(l for l in open("stl/drilling.csv") if not l.startswith("#")))
 check(float(rows[-1]["depth"]) > 0.5e-3 and t["bit_diameter_m"] > 0.02,
       f"an STL bit (the platen cone, {t['bit_diameter_m'] * 1e3:.3g} mm across its base) drills {float(rows[-1]['depth']) * 1e3:.3g} mm")
-raise SystemExit(0 if ok else 1)
+finish()
 PY
 "$py" "$src/scripts/plot_drilling.py" drill >plot.log 2>&1 && [[ -s drill/drilling.png ]] &&
   echo "PASS  scripts/plot_drilling.py drew drill/drilling.png" || { echo "FAIL  plot: $(tail -3 plot.log)"; fail=1; }

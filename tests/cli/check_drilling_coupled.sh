@@ -12,6 +12,7 @@ set -uo pipefail
 exe=$1 src=$2 work=$3
 mpiexec=${PSTAC_MPIEXEC:-mpirun}
 py=${PSTAC_PYTHON:-/usr/bin/python3}
+export PYTHONPATH="$src/tests/cli${PYTHONPATH:+:$PYTHONPATH}" # checks.py
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -35,11 +36,7 @@ for seed in $seeds; do
 done
 SEEDS="$seeds" KINDS="$kinds" "$py" - <<'PY' || fail=1
 import csv, glob, json, math, os
-ok = True
-def check(cond, text):
-    global ok
-    ok &= bool(cond)
-    print(("PASS" if cond else "FAIL") + "  " + text)
+from checks import check, finish
 def get(d):
     return json.load(open(f"{d}/summary.json"))
 def time_of(s):
@@ -76,6 +73,6 @@ if "dry" in kinds:
         m = sum(finite) / len(finite)
         sd = math.sqrt(sum((r - m) ** 2 for r in finite) / (len(finite) - 1)) if len(finite) > 1 else float("nan")
         print(f"INFO  wet ({k}) over dry, time to depth: {m:.3g} +- {sd:.2g} (sd of {len(finite)} cores)")
-raise SystemExit(0 if ok else 1)
+finish()
 PY
 exit $fail

@@ -11,6 +11,7 @@ set -uo pipefail
 exe=$1 src=$2 work=$3
 mpiexec=${PSTAC_MPIEXEC:-mpirun}
 py=${PSTAC_PYTHON:-/usr/bin/python3}
+export PYTHONPATH="$src/tests/cli${PYTHONPATH:+:$PYTHONPATH}" # checks.py
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -25,11 +26,7 @@ for n in 1 2; do
 done
 "$py" - <<'PY' || fail=1
 import csv, json
-ok = True
-def check(cond, text):
-    global ok
-    ok &= bool(cond)
-    print(("PASS" if cond else "FAIL") + "  " + text)
+from checks import check, finish
 def curve(d):
     return [r for r in csv.DictReader(l for l in open(f"{d}/load_displacement.csv") if not l.startswith("#"))]
 s = json.load(open("made/summary.json"))
@@ -55,7 +52,7 @@ s1 = json.load(open("from1/summary.json"))
 pl1 = {k[len("point_load."):]: v for k, v in s1.items() if k.startswith("point_load.")} or s1["point_load"]
 check(pl1["bonds_at_loading"] == pl["bonds_at_loading"],
       f"the test from sample.h5 starts with the mould run's {pl['bonds_at_loading']} bonds ({pl1['bonds_at_loading']})")
-raise SystemExit(0 if ok else 1)
+finish()
 PY
 "$py" "$src/scripts/plot_point_load.py" made >plot.log 2>&1 && [[ -s made/point_load.png ]] &&
   echo "PASS  scripts/plot_point_load.py drew made/point_load.png" ||
@@ -79,11 +76,7 @@ fi
   { echo "FAIL  the diametral test: $(tail -3 diametral.log)"; fail=1; }
 "$py" - <<'PY' || fail=1
 import csv, json
-ok = True
-def check(cond, text):
-    global ok
-    ok &= bool(cond)
-    print(("PASS" if cond else "FAIL") + "  " + text)
+from checks import check, finish
 s = json.load(open("diametral/summary.json"))
 p = s["point_load"]
 D, P = p["platen_distance_m"], p["failure_load_N"]
@@ -104,6 +97,6 @@ def guide_max(rs):
 before = guide_max([r for r in rows if float(r["time [s]"]) <= float(t_peak)])
 print(f"INFO  diametral: the guides' largest force until the peak {before:.3g} N ({before / P:.0%} of "
       f"P), over the whole run {guide_max(rows):.3g} N")
-raise SystemExit(0 if ok else 1)
+finish()
 PY
 exit $fail
