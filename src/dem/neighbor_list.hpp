@@ -21,8 +21,6 @@ public:
   const std::vector<std::int32_t>& start() const { return start_; }
   const std::vector<std::int32_t>& order() const { return order_; }
   const std::vector<std::int32_t>& cell_index() const { return cell_; }
-  // Calls fn(neighbour_cell) for the 27 cells around cell c (fewer at non-periodic edges).
-  template <class Fn> void for_each_adjacent(int c, Fn&& fn) const;
 
 private:
   Domain domain_;
@@ -79,38 +77,5 @@ private:
   std::vector<RowEntry> row_;
   std::vector<std::int64_t> entry_gid_; // gid of each entry's partner
 };
-
-template <class Fn> void CellGrid::for_each_adjacent(int c, Fn&& fn) const {
-  const int cx = c % n_[0], cy = (c / n_[0]) % n_[1], cz = c / (n_[0] * n_[1]);
-  int seen[27];
-  int nseen = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        int ix = cx + dx, iy = cy + dy, iz = cz + dz;
-        const int idx[3] = {ix, iy, iz};
-        bool skip = false;
-        int wrapped[3];
-        for (int a = 0; a < 3; ++a) {
-          int v = idx[a];
-          if (v < 0 || v >= n_[a]) {
-            if (!domain_.periodic[a]) {
-              skip = true;
-              break;
-            }
-            v = (v + n_[a]) % n_[a];
-          }
-          wrapped[a] = v;
-        }
-        if (skip) continue;
-        const int nc = wrapped[0] + n_[0] * (wrapped[1] + n_[1] * wrapped[2]);
-        // A periodic axis only 1 or 2 cells long would visit a cell twice.
-        bool dup = false;
-        for (int s = 0; s < nseen; ++s) dup = dup || seen[s] == nc;
-        if (dup) continue;
-        seen[nseen++] = nc;
-        fn(nc);
-      }
-}
 
 } // namespace pstac::dem
