@@ -49,6 +49,9 @@ struct Result {
   LoadRow peak{};          // the row of the largest load
   long broken_before = 0;  // bonds broken before loading (release, relaxation)
   long bonds_at_start = 0; // intact when loading began
+  // At bonding (a sample made here): the piston's height above the floor and its stress.
+  double pressed_height = std::nan(""), stress_at_bonding = std::nan("");
+  double floor_stress_at_bonding = std::nan("");
   double wall_seconds = 0.0;
 };
 
@@ -149,6 +152,11 @@ void write_results(const PointLoadSetup& s, const Result& r, io::Summary& summar
   summary.set("point_load.k_factor", s.k_factor);
   summary.set("point_load.ucs_Pa", s.k_factor * is);
   summary.set("point_load.bonds_at_loading", r.bonds_at_start);
+  if (std::isfinite(r.pressed_height)) {
+    summary.set("point_load.pressed_height_m", r.pressed_height);
+    summary.set("point_load.stress_at_bonding_Pa", r.stress_at_bonding);
+    summary.set("point_load.floor_stress_at_bonding_Pa", r.floor_stress_at_bonding);
+  }
   summary.set("point_load.bonds_broken_before_loading", r.broken_before);
   const std::string frac = fracture_csv(*s.dem.bonds.set, comm);
   const dem::GatheredParticles G = dem::gather_owned(*s.dem.solver, 0);
@@ -192,7 +200,31 @@ Result run_point_load(const config::Config& cfg, const RunContext& ctx) {
   double t_load = std::numeric_limits<double>::infinity();
   double low_since = -1.0; // travel at which the load fell below the failure threshold
   const double dt = solver.settings().dt;
+  bool pressed_recorded = !s.sample.empty();
   const auto after_step = [&] {
+    if (!pressed_recorded && solver.time + 0.5 * dt >= s.times.bond) {
+      // The step that bonds: the piston's push of that step and where it stands.
+      // The step that bonds: the piston's and the floor's push of that step (the tube's
+      // friction carries the difference) and where the piston stands.
+      double push[2] = {s.piston->local_force().z, -s.floor->local_force().z};
+      MPI_Allreduce(MPI_IN_PLACE, push, 2, MPI_DOUBLE, MPI_SUM, ctx.comm);
+      const double area = M_PI * s.core.radius * s.core.radius;
+      r.pressed_height = s.piston->motion().pose().position.z - s.core.base.z;
+      r.stress_at_bonding = push[0] / area;
+      r.floor_stress_at_bonding = push[1] / area;
+      pressed_recorded = true;
+      if (chatty)
+        std::printf(
+            "pstac: point_load: bonded at a height of %.4g mm, the piston pressing %.4g "
+            "kPa%s, the floor %.4g kPa\n",
+            r.pressed_height * 1e3, r.stress_at_bonding * 1e-3,
+            s.servo ? fmt::format(" (target {:.4g})", s.confining_force / area * 1e-3).c_str() : "",
+            r.floor_stress_at_bonding * 1e-3);
+      if (root && s.servo && std::abs(push[0] - s.confining_force) > 0.05 * s.confining_force)
+        std::printf("pstac: point_load: warning: the piston's stress at bonding is %.3g of "
+                    "confining_pressure; the servo had not settled (a longer hold_time lets it)\n",
+                    push[0] / s.confining_force);
+    }
     if (std::isinf(t_load) && solver.time + 0.5 * dt >= s.times.load_start) {
       // The test starts from rest: the release leaves the free core drifting and ringing a
       // little, and with no gravity to seat it a drift would carry it into a platen.

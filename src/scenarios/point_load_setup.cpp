@@ -57,6 +57,14 @@ void add_point_load_schema(config::Schema& schema) {
                   "Material of the two platens."),
       real_key("compaction_speed", Dim::Velocity, "50mm/s",
                "Speed of the piston pressing the fill.", 1e-9, 1e3),
+      real_key("confining_pressure", Dim::Pressure, "0",
+               "> 0: the piston presses the fill with this stress (its force over the core's "
+               "section, held by a servo on its speed, at most compaction_speed) from the start "
+               "of compaction until bonding, the rigid tube holding the sides; the core's height "
+               "is then what the pressure gives (reported as point_load.pressed_height_m; "
+               "core_height only sets how long the compaction lasts). 0: the piston is driven "
+               "to core_height.",
+               0.0, 1e10),
       real_key("hold_time", Dim::Time, "10ms",
                "Piston held at core_height; at its end the grains are bonded.", 0.0, 1e3),
       real_key("release_time", Dim::Time, "10ms",
@@ -168,9 +176,27 @@ void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out)
   T.release_end = T.bond + cfg.real(kS, "release_time");
   T.load_start = T.release_end + cfg.real(kS, "relax_time");
   const double back_off = gap / (T.release_end - T.bond);
-  auto press = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, -1.0}, piston.origin);
-  press->append({t0, T.compaction_end, speed, 0.0});
-  press->append({T.bond, T.release_end, -back_off, 0.0});
+  std::unique_ptr<mesh::Motion> press;
+  if (const double p = cfg.real(kS, "confining_pressure"); p > 0.0) {
+    // Under stress control the servo runs through compaction and hold, up to the bonding.
+    mesh::ServoMotionSpec servo;
+    servo.travel = {0.0, 0.0, -1.0};
+    servo.origin = piston.origin;
+    servo.target_force = p * M_PI * R * R;
+    servo.max_speed = speed;
+    servo.start = t0;
+    servo.end = T.bond;
+    auto m = std::make_unique<mesh::ServoMotion>(servo);
+    m->append({T.bond, T.release_end, -back_off, 0.0});
+    out.servo = m.get();
+    out.confining_force = servo.target_force;
+    press = std::move(m);
+  } else {
+    auto m = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, -1.0}, piston.origin);
+    m->append({t0, T.compaction_end, speed, 0.0});
+    m->append({T.bond, T.release_end, -back_off, 0.0});
+    press = std::move(m);
+  }
   auto lower = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, -1.0}, floor.origin);
   lower->append({T.bond, T.release_end, back_off, 0.0});
   out.tube = mesh::add_mesh_body(solver, "mould_tube", mesh::make_cylinder_inside(tube), mat,

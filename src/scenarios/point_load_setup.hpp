@@ -7,6 +7,7 @@
 #include "io/sample_file.hpp"
 #include "mesh/mesh_body.hpp"
 #include "mesh/motion_program.hpp"
+#include "mesh/motion_servo.hpp"
 #include "scenarios/dem_setup.hpp"
 
 #include <mpi.h>
@@ -30,6 +31,9 @@ struct PointLoadSetup {
   mesh::MeshBody *tube = nullptr, *floor = nullptr, *piston = nullptr; // the mould
   mesh::MeshBody *moving = nullptr, *fixed = nullptr;                  // the platens
   mesh::ProgramMotion *moving_motion = nullptr, *fixed_motion = nullptr;
+  // With [point_load] confining_pressure > 0: the piston's servo and its target force (N).
+  mesh::ServoMotion* servo = nullptr;
+  double confining_force = 0.0;
   io::SampleGeometry core; // the mould's core (radius, base, axis, height)
   std::string sample;      // [point_load] sample: a prepared sample to test ("" = make one)
   std::string loading;     // axial or diametral

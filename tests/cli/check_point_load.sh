@@ -99,4 +99,28 @@ print(f"INFO  diametral: the guides' largest force until the peak {before:.3g} N
       f"P), over the whole run {guide_max(rows):.3g} N")
 finish()
 PY
+# Sample preparation under a confining pressure: the piston's servo holds 3 kPa (11 times the
+# stress the displacement-driven piston reaches) until bonding; the core comes out lower and
+# denser, with more bonds. The servo creeps onto the target while the damped bed keeps yielding:
+# after a 100 ms hold it reached 0.88 of it when this test was written, hence 15 %.
+"$mpiexec" --oversubscribe -n 2 "$exe" "$src/config/point-load.ini" "${small[@]}" \
+  --set point_load.confining_pressure=3kPa --set point_load.hold_time=100ms \
+  --set output.dir=confined >confined.log 2>&1 ||
+  { echo "FAIL  the confined preparation: $(tail -3 confined.log)"; fail=1; }
+"$py" - <<'PY' || fail=1
+import json
+from checks import check, finish
+free = json.load(open("made/summary.json"))["point_load"]
+conf = json.load(open("confined/summary.json"))["point_load"]
+s, h = conf["stress_at_bonding_Pa"], conf["pressed_height_m"]
+check(abs(s - 3e3) <= 0.15 * 3e3 and free["stress_at_bonding_Pa"] < 0.5 * s,
+      f"confined: {s:.4g} Pa on the piston at bonding (target 3000 Pa; "
+      f"{free['stress_at_bonding_Pa']:.4g} Pa driven to the height)")
+check(h < 0.95 * free["pressed_height_m"] and conf["bonds_at_loading"] > free["bonds_at_loading"],
+      f"confined: bonded at {h * 1e3:.4g} mm (driven: {free['pressed_height_m'] * 1e3:.4g} mm) "
+      f"with {conf['bonds_at_loading']} bonds ({free['bonds_at_loading']})")
+check(0.0 < conf["floor_stress_at_bonding_Pa"] < s,
+      f"confined: the floor carries {conf['floor_stress_at_bonding_Pa']:.4g} Pa (the tube's friction the rest)")
+finish()
+PY
 exit $fail
