@@ -13,3 +13,8 @@ set_target_properties(pstac_cuda PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
 # per particle-step and the fraction of the measured copy bandwidth.
 add_executable(gpu_bench ${PROJECT_SOURCE_DIR}/bench/gpu_bench.cpp)
 target_link_libraries(gpu_bench PRIVATE pstac_cuda pstac_options)
+
+# Bonded-avatar benchmark (bench/bond_bench.cpp): a bonded block's steps/s on the GPU and on one
+# CPU core in the same run.
+add_executable(bond_bench ${PROJECT_SOURCE_DIR}/bench/bond_bench.cpp)
+target_link_libraries(bond_bench PRIVATE pstac_cuda pstac_dem pstac_options)

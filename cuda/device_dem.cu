@@ -218,6 +218,7 @@ void DeviceDem::Impl::rebuild() {
   }
   stats.lost += old_n - valid;
   n = valid;
+  if (bonds.n > 0) rebuild_bonds(old_n, valid);
   x_build.resize(x.size());
   if (n > 0)
     PSTAC_CUDA_CHECK(cudaMemcpyAsync(x_build.data(), x.data(), sizeof(Vec3) * n,
@@ -315,6 +316,7 @@ void DeviceDem::Impl::run(long steps) {
     reset_exceeded();
     // Forces handed over with the state are kept; the walls' and meshes' loads of that step
     // are then the host's.
+    step_base = bond_steps;
     if (!uploaded_forces) forces(0, false, steps == 0);
     uploaded_forces = false;
     read_flags();
@@ -340,6 +342,7 @@ void DeviceDem::Impl::run(long steps) {
     // CPU's MeshSearch does), so the displacement check stays on where meshes are.
     const bool check = !settings.interval_rebuild || !meshes.empty();
     const bool timed_batch = time_kernels && batches++ % 16 == 0;
+    step_base = bond_steps + done + 1;
     for (int b = 0; b < batch; ++b) {
       // A step in the middle of the batch: by then the host launches ahead of the device, so
       // the events time the kernels, not the launches.
@@ -381,6 +384,7 @@ void DeviceDem::Impl::run(long steps) {
       rebuild();
       reset_exceeded();
       put_mesh_states(done + last + 1, 1); // slot 0: the state of the step evaluated again
+      step_base = bond_steps + done + last + 1;
       forces(0, true, done + last + 1 == steps);
       read_flags();
       stats.rebuild_s += seconds(t1, Clock::now());
@@ -390,6 +394,7 @@ void DeviceDem::Impl::run(long steps) {
       since_build += batch;
     }
   }
+  bond_steps += steps;
   settle_kick();
 }
 
@@ -485,6 +490,7 @@ void DeviceDem::upload(const dem::ParticleStore& p) {
   m.uploaded_rows.clear();
   m.have_uploaded_rows = false;
   m.uploaded_forces = false;
+  m.bonds = {}; // by gid into a new state: set_bonds() again
 }
 
 void DeviceDem::upload(const dem::ParticleStore& p, const dem::ContactRows& rows,

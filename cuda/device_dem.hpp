@@ -2,6 +2,7 @@
 #pragma once
 
 #include "dem/contact/contact_types.hpp"
+#include "dem/contact/parallel_bond_law.hpp"
 #include "dem/contact_rows.hpp"
 #include "dem/domain.hpp"
 #include "dem/neighbor_list.hpp"
@@ -73,6 +74,32 @@ public:
   void set_mesh_states(MeshStateFn fn);
   // The load on each mesh during the last step of the last run() (deterministic reduction).
   std::vector<MeshLoad> mesh_loads() const;
+
+  // Bonded particles (dem::BondSet's bonds; one rank, not a decomposed upload). A bond as
+  // formed: its ends' gids (lo < hi) and its state.
+  struct Bond {
+    std::int64_t lo = 0, hi = 0;
+    dem::BondState state;
+  };
+  // A bond broken on the device: by tension (else shear), at the bond point `x`, in the force
+  // evaluation of step `step` counted from set_bonds() (0: an evaluation before the first
+  // step, when run() has no forces handed over).
+  struct BondBreak {
+    std::int64_t lo = 0, hi = 0;
+    long long step = 0;
+    bool tension = false;
+    Vec3 x;
+  };
+  // Replaces the bonds by `bonds` (sorted by (lo, hi), no repeats; both ends must be on the
+  // device): each force evaluation adds bond_force() (or parallel_bond_force() with
+  // `parallel`) of every intact bond to its two grains, a particle's bonds in (lo, hi) order,
+  // after its pair and mesh forces, as dem::BondSet::add_forces(). A bond that reaches its
+  // strength breaks for good; one whose grain leaves the domain goes with it (not a break).
+  // upload() drops the bonds: set them again after it. Throws RunError for an end not here.
+  void set_bonds(const std::vector<Bond>& bonds, const dem::ParallelBondParams* parallel);
+  // The intact bonds in (lo, hi) order with their state now, and every bond broken since
+  // set_bonds() (in (lo, hi) order).
+  void download_bonds(std::vector<Bond>& intact, std::vector<BondBreak>& broken) const;
 
   // Replaces the device state by `p` (forces are recomputed; contact histories start at zero).
   void upload(const dem::ParticleStore& p);

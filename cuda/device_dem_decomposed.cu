@@ -43,6 +43,7 @@ void DeviceDem::upload_decomposed(const dem::ParticleStore& p, std::size_t owned
   // The pair table is one per process (constant memory): load this engine's.
   set_pair_table(m.pairs.data(), static_cast<int>(m.pairs.size()));
   m.decomposed = true;
+  m.bonds = {}; // no bonds on the decomposed path (set_bonds refuses it)
   m.n = static_cast<int>(owned);
   m.ghosts = static_cast<int>(p.size() - owned);
   upload_all(m.gid, p.gid, s);

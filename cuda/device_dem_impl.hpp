@@ -2,6 +2,7 @@
 // cuda/: included by device_dem.cu and device_dem_decomposed.cu only).
 #pragma once
 
+#include "bond_kernels.hpp"
 #include "core/error.hpp"
 #include "cuda_check.hpp"
 #include "dem/contact_rows.hpp"
@@ -93,6 +94,39 @@ struct MeshBuffers {
   }
 };
 
+// The bonds of a run (set_bonds), in (lo, hi) gid order, and their incidence lists.
+struct BondBuffers {
+  int n = 0;
+  bool parallel = false;
+  dem::ParallelBondParams pb;
+  std::vector<std::int64_t> lo, hi; // the ends' gids (host; the order never changes)
+  DeviceBuffer<dem::BondState> state;
+  DeviceBuffer<std::int32_t> end_lo, end_hi, inc_start, inc_end, inc;
+  DeviceBuffer<std::int32_t> keys, keys_sorted, values, new_of_old; // rebuild scratch
+  DeviceBuffer<std::uint8_t> status;
+  DeviceBuffer<long long> break_step;
+  DeviceBuffer<Vec3> break_x, force, torque_lo, torque_hi;
+  BondView view() {
+    BondView v;
+    v.n = n;
+    v.parallel = parallel;
+    v.pb = pb;
+    v.state = state.data();
+    v.end_lo = end_lo.data();
+    v.end_hi = end_hi.data();
+    v.status = status.data();
+    v.break_step = break_step.data();
+    v.break_x = break_x.data();
+    v.force = force.data();
+    v.torque_lo = torque_lo.data();
+    v.torque_hi = torque_hi.data();
+    v.inc_start = inc_start.data();
+    v.inc_end = inc_end.data();
+    v.inc = inc.data();
+    return v;
+  }
+};
+
 } // namespace detail
 
 struct DeviceDem::Impl {
@@ -140,6 +174,13 @@ struct DeviceDem::Impl {
   DeviceBuffer<Vec3> wall_hist_t, wall_hist_r, wall_force;
   DeviceBuffer<std::uint32_t> wall_touch;
   bool walls_move = false;
+
+  detail::BondBuffers bonds;
+  long long bond_steps = 0; // steps run since set_bonds()
+  long long step_base = 0;  // number (since set_bonds) of the step at batch slot 0
+  // After a rebuild's permutation (old_n slots before it): the ends follow their particles
+  // and the incidence lists are sorted again (device_dem_bonds.cu).
+  void rebuild_bonds(int old_n, int valid);
 
   std::vector<std::unique_ptr<detail::MeshBuffers>> meshes;
   DeviceBuffer<dem::PairParams> pairs_dev;     // the mesh kernel reads the table from here
@@ -295,6 +336,9 @@ struct DeviceDem::Impl {
                          pairs_dev.data(), sp, flags_dev.data(), step, wall_out, stream);
       if (wall_out) loads_valid = true;
     }
+    if (bonds.n > 0)
+      launch_bond_forces(pview(n), bonds.view(), sp, flags_dev.data(), step, step_base + step,
+                         stream);
     mark(4);
     kick_pending = of_step;
   }

@@ -255,15 +255,39 @@ std::unordered_set<std::int64_t> BondSet::bonded_grains() const {
   return out;
 }
 
-void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) {
-  if (p.size() != indexed_size_) index(p);
-  if (!incoming_.empty()) sort_unique();
-  for (const Bond& b : bonds_) {
-    const auto a = slot_.find(b.lo), c = slot_.find(b.hi);
-    if (a == slot_.end() || c == slot_.end() || !owned_flag_[a->second]) continue;
+void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) const {
+  // Owned copies first, as index(): a periodic image must not stand for an owned grain.
+  std::unordered_map<std::int64_t, std::int32_t> at;
+  at.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!(p.flags[i] & kGhost)) at.emplace(p.gid[i], static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.flags[i] & kGhost) at.emplace(p.gid[i], static_cast<std::int32_t>(i));
+  auto draw = [&](const Bond& b) {
+    const auto a = at.find(b.lo), c = at.find(b.hi);
+    if (a == at.end() || c == at.end() || (p.flags[a->second] & kGhost)) return;
     const Vec3& xa = p.x[a->second];
     const Vec3 xb = xa - domain_.displacement(xa, p.x[c->second]);
     xyz.insert(xyz.end(), {xa.x, xa.y, xa.z, xb.x, xb.y, xb.z});
+  };
+  // Bonds put here and not merged yet (a checkpoint just written) are drawn too, once.
+  for (const Bond& b : bonds_) draw(b);
+  std::vector<Bond> more = incoming_;
+  std::stable_sort(more.begin(), more.end(), key_less);
+  for (std::size_t k = 0; k < more.size(); ++k)
+    if ((k == 0 || key_less(more[k - 1], more[k])) &&
+        !std::binary_search(bonds_.begin(), bonds_.end(), more[k], key_less))
+      draw(more[k]);
+}
+
+void BondSet::adopt(std::vector<Bond> intact,
+                    const std::vector<std::pair<std::int64_t, BondBreak>>& broken) {
+  bonds_ = std::move(intact);
+  incoming_.clear();
+  ends_valid_ = false;
+  for (const auto& [lo, brk] : broken) {
+    ++broken_of_[lo][brk.tension ? 0 : 1];
+    breaks_.push_back(brk);
   }
 }
 

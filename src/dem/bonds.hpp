@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace pstac::dem {
@@ -47,6 +48,7 @@ public:
   BondSet(Domain domain, MaterialTable materials, BondParams params);
   BondSet(Domain domain, MaterialTable materials, BondParams params, ParallelBondParams parallel);
   bool parallel() const { return parallel_; }
+  const ParallelBondParams& parallel_params() const { return pb_; }
 
   // Bonds every owned particle to every particle (owned or ghost) whose centre lies within
   // distance_ratio (r_i + r_j) of its own (>= 1: touching or nearer). Collective only in that
@@ -67,11 +69,17 @@ public:
   const BondCounts& counts() const { return counts_; }
   // Appends the end points (6 numbers) of each bond whose lower-gid grain is owned here: its
   // centre and the partner's nearest image, so a bond across a periodic side is drawn at its
-  // lower end. For snapshots (bonds as lines in ParaView).
-  void segments(const ParticleStore& p, std::vector<double>& xyz);
+  // lower end. For snapshots (bonds as lines in ParaView). `p` is any store holding the bonds'
+  // grains (the solver's, or a device backend's download): the grains are found by gid.
+  void segments(const ParticleStore& p, std::vector<double>& xyz) const;
   // The breaks this rank counted (at the owner of the bond's lower-gid grain), in order: the
   // fracture of a tested sample. Rank-local; gather them for output.
   const std::vector<BondBreak>& breaks() const { return breaks_; }
+  // The state a device backend (one rank) evolved: `intact` replaces the bonds (in (lo, hi)
+  // order), and each of `broken` (lower gid, break), broken there since the last call, is
+  // counted at its lower-gid grain and recorded, as add_forces() does on the host.
+  void adopt(std::vector<Bond> intact,
+             const std::vector<std::pair<std::int64_t, BondBreak>>& broken);
   // The grains with at least one intact bond that this rank holds (either end).
   std::unordered_set<std::int64_t> bonded_grains() const;
   // The bonds this rank holds, in (lo, hi) order (for output and tests).

@@ -105,10 +105,13 @@ dem::ParallelBondParams parallel_params(const config::Config& cfg, const dem::So
 BondSchedule build_bonds(const config::Config& cfg, dem::Solver& solver, std::string& backend) {
   BondSchedule s;
   if (!cfg.boolean("bonds", "enabled")) return s;
-  if (backend == "cuda" || backend == "cuda-decomposed")
-    throw InputError(cfg.where("simulation", "backend") + ": [bonds] run on the CPU backend "
-                                                          "only so far (backend = cpu or auto)");
-  backend = "cpu";
+  // The device keeps bonds on one rank only (the decomposed GPU path has none yet).
+  int nranks = 1;
+  MPI_Comm_size(solver.comm(), &nranks);
+  if (backend == "cuda-decomposed" || (backend == "cuda" && nranks > 1))
+    throw InputError(cfg.where("simulation", "backend") +
+                     ": [bonds] run on the GPU on one rank only so far (the decomposed GPU path "
+                     "has no bonds): backend = cpu, or cuda on one rank");
   s.time = cfg.real("bonds", "time");
   s.distance_ratio = cfg.real("bonds", "distance_ratio");
   // Bond partners must be in the neighbour reach, which is what the ghost layer holds.
@@ -147,6 +150,17 @@ void bond_if_due(BondSchedule& s, dem::Solver& solver, bool print) {
   if (print)
     std::printf("pstac: bonded %ld pairs of grains at t = %.6g s\n", s.set->counts().intact,
                 solver.time);
+}
+
+long steps_to_bonding(const BondSchedule& s, const dem::Solver& solver, long n) {
+  if (!s.pending) return 0;
+  const double dt = solver.settings().dt;
+  double t = solver.time; // summed step by step, as the solver's clock
+  for (long k = 1; k <= n; ++k) {
+    t += dt;
+    if (t + 0.5 * dt >= s.time) return k;
+  }
+  return 0;
 }
 
 dem::BondSet* bond_set(const dem::Solver& solver) {

@@ -1,12 +1,16 @@
 #include "scenarios/dem_device.hpp"
 
 #include "core/error.hpp"
+#include "dem/bonds.hpp"
 #include "dem/gather.hpp"
 #include "mesh/mesh_body.hpp"
 #include "parallel/node_rank.hpp"
+#include "scenarios/bond_setup.hpp"
 
 #include <algorithm>
 #include <cstdio>
+#include <set>
+#include <utility>
 
 #if PSTAC_WITH_CUDA
 #include "decomposed_run.hpp"
@@ -29,6 +33,10 @@ public:
     // function of time): the device holds their geometry, the host keeps evaluating their
     // motions and hands the device each step's pose.
     for (const auto& c : solver.contributors()) {
+      if (auto* b = dynamic_cast<dem::BondSet*>(c.get())) {
+        bonds_ = b; // the device evaluates them; the set holds their state between stretches
+        continue;
+      }
       auto* body = dynamic_cast<mesh::MeshBody*>(c.get());
       bodies_.push_back(body);
       dev_.add_mesh(body->reference().view(), body->mesh().view(), body->material(),
@@ -37,6 +45,9 @@ public:
     if (!bodies_.empty())
       dev_.set_mesh_states([this](long k, cuda::MeshStepState* out) { mesh_states(k, out); });
     upload_from_solver(); // springs too (a restart's)
+    // The solver holds this very state until the device steps: a host step before that (a
+    // bonding at t = 0) must not take the unstepped device's empty springs for the solver's.
+    last_on_host_ = true;
   }
 
   void step(long n) override {
@@ -48,16 +59,20 @@ public:
       if (k > 0) run_on_device(k);
       done += k;
       if (done == n) break;
-      hand_back(solver_);
-      solver_.step();
-      dev_.set_walls(solver_.walls());
-      upload_from_solver();
-      lost_before_ = solver_.lost();
+      host_step({});
       ++done;
-      ++host_steps_;
-      fresh_ = false;
-      last_on_host_ = true;
     }
+  }
+  void host_step(const std::function<void()>& after) override {
+    hand_back(solver_);
+    solver_.step();
+    if (after) after();
+    dev_.set_walls(solver_.walls());
+    upload_from_solver();
+    lost_before_ = solver_.lost();
+    ++host_steps_;
+    fresh_ = false;
+    last_on_host_ = true;
   }
   const dem::ParticleStore& particles() override {
     if (!fresh_) dev_.download(state_);
@@ -131,6 +146,33 @@ private:
     std::vector<dem::ContactHistory> walls;
     solver_.owned_histories(rows, walls);
     dev_.upload(dem::owned_particles(solver_), rows, walls, solver_.forces_valid());
+    if (!bonds_) return;
+    std::vector<cuda::DeviceDem::Bond> list;
+    list.reserve(bonds_->bonds().size());
+    for (const dem::Bond& b : bonds_->bonds()) list.push_back({b.lo, b.hi, b.state});
+    dev_.set_bonds(list, bonds_->parallel() ? &bonds_->parallel_params() : nullptr);
+    bonds_since_ = solver_.time;
+    adopted_breaks_.clear(); // the device counts breaks afresh from here
+  }
+
+  // The device's bonds into the host's BondSet (counts for the time series, lines for the
+  // snapshots, the checkpoint): the intact ones replace the set's, the newly broken are
+  // counted and recorded with the time of the step that broke them.
+  void sync_bonds() {
+    if (!bonds_) return;
+    std::vector<cuda::DeviceDem::Bond> intact;
+    std::vector<cuda::DeviceDem::BondBreak> broken;
+    dev_.download_bonds(intact, broken);
+    std::vector<dem::Bond> kept;
+    kept.reserve(intact.size());
+    for (const auto& b : intact) kept.push_back({b.lo, b.hi, b.state});
+    std::vector<std::pair<std::int64_t, dem::BondBreak>> fresh;
+    for (const auto& b : broken)
+      if (adopted_breaks_.insert({b.lo, b.hi}).second)
+        fresh.push_back(
+            {b.lo,
+             {b.x, bonds_since_ + static_cast<double>(b.step) * solver_.settings().dt, b.tension}});
+    bonds_->adopt(std::move(kept), fresh);
   }
 
   void run_on_device(long n) {
@@ -140,6 +182,7 @@ private:
     for (long k = 1; k <= n; ++k) times_.push_back(times_.back() + dt);
     posed_ = -1;
     dev_.run(n);
+    sync_bonds();
     solver_.time = times_[n];
     solver_.steps += n;
     solver_.walls() = dev_.walls();
@@ -183,8 +226,11 @@ private:
   int device_;
   cuda::DeviceDem dev_;
   std::vector<mesh::MeshBody*> bodies_; // the solver's contributors, in order
-  std::vector<double> times_;           // solver time after k steps of the current stretch
-  long posed_ = -1;                     // k the bodies were last advanced to
+  dem::BondSet* bonds_ = nullptr;       // the solver's bonds, if any (evaluated here)
+  double bonds_since_ = 0.0;            // the solver's time at the last set_bonds()
+  std::set<std::pair<std::int64_t, std::int64_t>> adopted_breaks_; // counted in bonds_ already
+  std::vector<double> times_; // solver time after k steps of the current stretch
+  long posed_ = -1;           // k the bodies were last advanced to
   dem::ParticleStore state_;
   bool fresh_ = false;
   long lost_before_ = 0, lost_at_upload_ = 0;
@@ -278,6 +324,12 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
 
   for (const auto& c : solver.contributors()) {
     if (!why.empty()) break;
+    if (dynamic_cast<const dem::BondSet*>(c.get())) {
+      if (nranks > 1 || decomposed_asked)
+        why = "bonds on several ranks are not on the device yet (the decomposed GPU path has no "
+              "bonds): run on one rank or backend = cpu";
+      continue;
+    }
     const auto* body = dynamic_cast<const mesh::MeshBody*>(c.get());
     if (!body)
       why = "the body " + c->name() + " is not a mesh and has no device path";
@@ -287,7 +339,8 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
             "path does not integrate";
   }
 #if PSTAC_WITH_CUDA
-  if (why.empty() && solver.contributors().size() > static_cast<std::size_t>(cuda::kMaxMeshes))
+  if (why.empty() && solver.contributors().size() - (bond_set(solver) ? 1 : 0) >
+                         static_cast<std::size_t>(cuda::kMaxMeshes))
     why = "more than " + std::to_string(cuda::kMaxMeshes) + " meshes";
 #endif
   if (why.empty() && (nranks > 1 || decomposed_asked) && !solver.contributors().empty())
@@ -298,7 +351,9 @@ std::unique_ptr<DeviceStepper> select_backend(const std::string& backend, dem::S
   if (why.empty() && solver.inserting() && !solver.contributors().empty()) {
     const dem::MaterialTable& mt = solver.materials();
     for (const auto& c : solver.contributors()) {
-      const int mm = dynamic_cast<const mesh::MeshBody*>(c.get())->material();
+      const auto* body = dynamic_cast<const mesh::MeshBody*>(c.get());
+      if (!body) continue; // the bonds
+      const int mm = body->material();
       for (int k = 0; k < mt.count(); ++k) {
         const dem::PairParams& pp = mt.pairs[k * mt.count() + mm];
         if (pp.tangential == dem::TangentialLaw::History ||

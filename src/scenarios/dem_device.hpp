@@ -1,10 +1,12 @@
 // The [simulation] backend choice (auto, cpu, cuda) and the GPU stepper a DEM run uses.
 #pragma once
 
+#include "core/error.hpp"
 #include "core/vec3.hpp"
 #include "dem/particles.hpp"
 #include "dem/solver.hpp"
 
+#include <functional>
 #include <memory>
 #include <mpi.h>
 #include <string>
@@ -35,6 +37,12 @@ public:
   virtual std::vector<std::pair<std::string, double>> phase_seconds() const { return {}; }
   // Device time per step of each kernel phase (microseconds; sampled steps), when measured.
   virtual std::vector<std::pair<std::string, double>> kernel_us_per_step() const { return {}; }
+  // Runs the next step on the host solver, then `after` (e.g. bonding the grains), and takes
+  // the state (particles, springs, bonds) back onto the device. Single-rank backend only.
+  virtual void host_step(const std::function<void()>& after) {
+    (void)after;
+    throw RunError("this GPU backend cannot hand a step to the host");
+  }
   // Gives the run's state back to the solver (for post-processing and the checkpoint).
   // Default: the particles without contact history (Solver::adopt_particles).
   virtual void hand_back(dem::Solver& solver) { solver.adopt_particles(particles(), lost()); }

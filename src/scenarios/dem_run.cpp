@@ -118,7 +118,13 @@ DemRunResult run_dem(const config::Config& cfg, const RunContext& ctx, DemSetup&
   report_shortfall(solver, root);
   // On the GPU, steps run in stretches up to the next sample or snapshot (state stays there).
   auto advance = [&](long n) {
-    if (device)
+    // On the GPU the step that reaches the bonding time runs on the host, which bonds the
+    // grains and hands them, bonds and all, back to the device.
+    if (const long b = device ? steps_to_bonding(setup.bonds, solver, n) : 0; b > 0) {
+      if (b > 1) device->step(b - 1);
+      device->host_step([&] { bond_if_due(setup.bonds, solver, root && !ctx.quiet); });
+      if (b < n) device->step(n - b);
+    } else if (device)
       device->step(n);
     else
       for (long k = 0; k < n; ++k) {

@@ -106,11 +106,15 @@ void RunRecorder::snapshot(const RunState& state) {
 }
 
 // The intact bonds as line segments (mesh_bonds.xdmf): each rank's bonds of its owned grains,
-// gathered to rank 0 (bonds run on the CPU, so the solver's store is current).
+// gathered to rank 0. On the GPU backend the grains are where the device has them (and the
+// BondSet holds the device's bonds, synced after every stretch of steps).
 void RunRecorder::write_bond_lines(const RunState& state) {
   const dem::Solver& solver = state.solver();
   std::vector<double> mine;
-  bonds_->segments(solver.particles, mine);
+  if (state.device())
+    bonds_->segments(state.owned(), mine);
+  else
+    bonds_->segments(solver.particles, mine);
   const std::vector<double> all = parallel::gather_doubles(mine, comm_, 0);
   std::vector<Vec3> vertices;
   std::vector<std::array<int, 2>> segments;

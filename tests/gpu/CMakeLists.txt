@@ -35,7 +35,14 @@ target_link_libraries(test_device_pour PRIVATE pstac_cuda pstac_scenarios pstac_
 target_include_directories(test_device_pour PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME gpu/cpu_gpu_pour_agreement COMMAND test_device_pour)
 
+# Bonded grains on the device (DeviceDem::set_bonds) against dem::BondSet.
+add_executable(test_device_bonds test_device_bonds.cpp)
+target_link_libraries(test_device_bonds PRIVATE pstac_cuda pstac_dem pstac_options)
+target_include_directories(test_device_bonds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME gpu/cpu_gpu_bond_agreement COMMAND test_device_bonds)
+
 set_tests_properties(gpu/contact_force_agreement gpu/neighbor_list_brute_force
                      gpu/halo_pack_unpack gpu/cpu_gpu_agreement gpu/decomposed_1_ranks
                      gpu/decomposed_2_ranks gpu/cpu_gpu_mesh_agreement gpu/cpu_gpu_pour_agreement
+                     gpu/cpu_gpu_bond_agreement
                      PROPERTIES LABELS "gpu;unit" SKIP_RETURN_CODE 77)
