@@ -103,15 +103,43 @@ void Solver::prepare_forces() {
   forces_valid_ = true;
 }
 
-void Solver::kick_drift_owned() {
-  auto& P = particles;
+namespace {
+
+// The arrays a kick reads and writes, as plain pointers: through the vectors' own members the
+// compiler reloads every array's address after each store (a double store might alias them).
+struct KickArrays {
+  Vec3 *x, *v, *w;
+  const Vec3 *f, *t;
+  const double *mass, *inertia;
+  const std::uint32_t* flags;
+  explicit KickArrays(ParticleStore& P)
+      : x(P.x.data()), v(P.v.data()), w(P.w.data()), f(P.f.data()), t(P.t.data()),
+        mass(P.mass.data()), inertia(P.inertia.data()), flags(P.flags.data()) {}
+};
+
+} // namespace
+
+int Solver::kick_drift(bool check) {
+  const KickArrays a(particles);
   const double dt = settings_.dt;
-  for (const std::int32_t i : owned_) {
-    if (P.flags[i] & kFixed) continue;
-    half_kick(P.v[i], P.w[i], P.f[i], P.t[i], P.mass[i], P.inertia[i], settings_.gravity, dt,
-              settings_.rotation);
-    drift(P.x[i], P.v[i], dt);
+  const Vec3 g = settings_.gravity;
+  const bool rotation = settings_.rotation;
+  const double limit2 = 0.25 * settings_.skin * settings_.skin;
+  const std::size_t built = check ? std::min(x_at_build_.size(), owned_.size()) : 0;
+  const Vec3* xb = x_at_build_.data();
+  const std::int32_t* own = owned_.data();
+  const std::size_t n = owned_.size();
+  bool moved = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t i = own[k];
+    if (!(a.flags[i] & kFixed)) {
+      half_kick(a.v[i], a.w[i], a.f[i], a.t[i], a.mass[i], a.inertia[i], g, dt, rotation);
+      drift(a.x[i], a.v[i], dt);
+    }
+    // Fixed particles too: a scenario may move them by hand.
+    if (static_cast<std::size_t>(i) < built) moved |= norm2(a.x[i] - xb[i]) > limit2;
   }
+  return moved ? 1 : 0;
 }
 
 void Solver::advance_clock() {
@@ -131,23 +159,33 @@ void Solver::finish_step(bool rebuild_now) {
     update_ghosts();
   compute_forces();
   auto& P = particles;
+  const KickArrays a(P);
+  const double dt = settings_.dt;
+  const Vec3 g = settings_.gravity;
+  const bool rotation = settings_.rotation;
+  // The finiteness test without a branch per particle (it sat on the kick's dependency
+  // chain); the culprit is looked for only when there is one.
+  bool finite = true;
   for (const std::int32_t i : owned_) {
-    if (P.flags[i] & kFixed) continue;
-    half_kick(P.v[i], P.w[i], P.f[i], P.t[i], P.mass[i], P.inertia[i], settings_.gravity,
-              settings_.dt, settings_.rotation);
-    if (!std::isfinite(P.v[i].x + P.v[i].y + P.v[i].z))
+    if (a.flags[i] & kFixed) continue;
+    half_kick(a.v[i], a.w[i], a.f[i], a.t[i], a.mass[i], a.inertia[i], g, dt, rotation);
+    finite &= std::isfinite(a.v[i].x + a.v[i].y + a.v[i].z);
+  }
+  if (finite) return;
+  for (const std::int32_t i : owned_)
+    if (!(P.flags[i] & kFixed) && !std::isfinite(P.v[i].x + P.v[i].y + P.v[i].z))
       throw RunError("particle " + std::to_string(P.gid[i]) +
                      " has a non-finite velocity at t = " + std::to_string(time) +
                      " s: the time step is too large for the contact "
                      "stiffness (lower [simulation] timestep_fraction)");
-  }
 }
 
 void Solver::step() {
   prepare_forces();
-  kick_drift_owned();
+  const bool by_displacement = settings_.rebuild != NeighborList::Mode::Interval;
+  const int moved = kick_drift(by_displacement);
   advance_clock();
-  finish_step(needs_rebuild());
+  finish_step(rebuild_due(by_displacement ? moved : -1));
 }
 
 Solver::Energies Solver::energies() const {

@@ -148,7 +148,7 @@ public:
   // finish_step(needs a rebuild); the device replaces the first and, between rebuilds, the
   // force part of the last.
   void prepare_forces(); // collective: first rebuild and forces, if not done yet
-  void kick_drift_owned();
+  void kick_drift_owned() { kick_drift(false); }
   void advance_clock(); // walls, bodies, time and step counters, due insertions (collective)
   // Collective: whether a rebuild is due this step, given whether an owned particle of this
   // rank moved more than skin/2 (-1: test the solver's own positions).
@@ -230,6 +230,10 @@ private:
   std::vector<std::int32_t> owned_;
   std::size_t n_local_built_ = 0; // store size (owned + ghosts) at the last rebuild
   std::vector<Vec3> x_at_build_;
+  // The half kick and drift of the owned particles; with `check`, returns whether one of them
+  // (slots [0, owned) as built) is now more than skin/2 from where the last build saw it: the
+  // displacement test of rebuild_due() in the same pass over the positions.
+  int kick_drift(bool check);
   parallel::BlockGrid blocks_;
   bool blocks_ready_ = false;
   std::vector<int> block_owner_;
