@@ -157,6 +157,38 @@ std::vector<double> MeshBody::wear_volume(MPI_Comm comm) const {
   return total;
 }
 
+double MeshBody::move_worn_vertices(MPI_Comm comm) {
+  const std::vector<double> total = wear_volume(comm);
+  wear_applied_.resize(total.size(), 0.0);
+  const std::vector<Vec3>& ref = reference_.vertices();
+  std::vector<Vec3> moved(ref);
+  double largest = 0.0;
+  for (int v = 0; v < reference_.num_vertices(); ++v) {
+    double volume = 0.0, area = 0.0;
+    Vec3 normal{};
+    for (const int t : reference_.vertex_triangles(v)) {
+      const Tri& tri = reference_.triangle(t);
+      const double a = 0.5 * norm(cross(ref[tri[1]] - ref[tri[0]], ref[tri[2]] - ref[tri[0]]));
+      volume += total[t] - wear_applied_[t];
+      area += a;
+      normal += reference_.face_normal(t) * a;
+    }
+    const double depth = area > 0.0 ? volume / area : 0.0;
+    if (!(depth > 0.0) || norm(normal) == 0.0) continue;
+    moved[v] = ref[v] - normal * (depth / norm(normal));
+    largest = std::max(largest, depth);
+  }
+  wear_applied_ = total;
+  if (largest == 0.0) return 0.0;
+  // The reference (and so its normals, edges and tolerance) rebuilt from the moved vertices,
+  // then posed where the body is; the triangles' search follows.
+  reference_ = TriMesh(std::move(moved), reference_.triangles());
+  current_ = reference_;
+  repose();
+  search_.invalidate();
+  return largest;
+}
+
 void MeshBody::reduce(MPI_Comm comm) {
   double local[6] = {local_force_.x,  local_force_.y,  local_force_.z,
                      local_torque_.x, local_torque_.y, local_torque_.z};

@@ -45,6 +45,12 @@ public:
   void enable_wear(const ArchardParams& p) { wear_params_ = p; }
   // Collective: the volume worn off each triangle so far, summed over the ranks (m³).
   std::vector<double> wear_volume(MPI_Comm comm) const;
+  // Collective: moves the surface by the wear not applied yet. Each triangle's worn volume over
+  // its area is a depth; each vertex moves against its area-weighted normal by its triangles'
+  // worn volume over their area (a uniformly worn face recedes by its depth, and the volume
+  // the surface sweeps is the worn one to first order). The same on every rank (the mesh is
+  // replicated). Returns the largest vertex displacement (m).
+  double move_worn_vertices(MPI_Comm comm);
 
   std::string name() const override { return name_; }
   void advance(double t, double dt) override;
@@ -125,7 +131,8 @@ private:
   double retire_time_ = std::numeric_limits<double>::infinity();
   double active_from_ = -std::numeric_limits<double>::infinity();
   ArchardParams wear_params_;
-  std::vector<double> wear_; // this rank's worn volume per triangle (empty until worn)
+  std::vector<double> wear_;         // this rank's worn volume per triangle (empty until worn)
+  std::vector<double> wear_applied_; // the ranks' total already moved into the vertices
   bool retired_ = false;
   bool geometry_stale_ = false; // the motion moved on since the last repose()
 };

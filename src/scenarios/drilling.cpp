@@ -157,7 +157,9 @@ Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
                 s.wob, s.omega * 60.0 / (2.0 * M_PI), 2e3 * s.bit_radius, s.target_depth * 1e3,
                 start_gap * 1e3);
   Result r;
+  double receded = 0.0; // the largest step of the bit's worn surface (move_worn_vertices)
   const auto stop_when = [&](const RunState&) {
+    if (s.move_worn) receded = std::max(receded, s.bit->move_worn_vertices(ctx.comm));
     const long loose = loose_grains(solver, *s.dem.bonds.set);
     const double depth = -(s.bit_motion->axial_travel()) - start_gap;
     r.rows.push_back({solver.time, depth, -s.bit_motion->axial_speed(), s.bit->force().z,
@@ -179,6 +181,7 @@ Result run_drilling(const config::Config& cfg, const RunContext& ctx) {
   summary.set("drilling.bit_diameter_m", 2.0 * s.bit_radius);
   summary.set("drilling.target_depth_m", s.target_depth);
   summary.set("drilling.reached", r.reached);
+  if (s.move_worn) summary.set("drilling.wear_largest_recession_step_m", receded);
   summary.set("drilling.time_to_depth_s", r.time_to_depth);
   summary.set("drilling.rate_of_penetration_m_per_s", r.rop);
   summary.set("drilling.torque_N_m", r.torque);

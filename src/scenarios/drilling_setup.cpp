@@ -96,6 +96,10 @@ void add_drilling_schema(config::Schema& schema) {
                1.0),
       real_key("bit_hardness", Dim::Pressure, "10GPa", "H of the bit's surface (Archard).", 1e3,
                1e13),
+      config::key("move_worn_vertices", Type::Bool, Dim::None, "false",
+                  "true: at every time-series sample the bit's surface recedes by the wear so "
+                  "far (each vertex against its normal by its triangles' worn volume over their "
+                  "area); false: the wear is only recorded."),
       config::key("sleeve_material", Type::String, Dim::None, "vessel",
                   "Material of the sleeve and the floor that hold the core."),
       config::key("bit_material", Type::String, Dim::None, "bit", "Material of the bit."),
@@ -265,6 +269,7 @@ DrillingSetup build_drilling(const config::Config& cfg, MPI_Comm comm) {
     out.bit = mesh::add_mesh_body(solver, "bit", std::move(bit_mesh), bit_mat, std::move(motion));
     out.bit->set_torque_point(bit.face_center);
     out.bit->enable_wear({cfg.real(kS, "wear_coefficient"), cfg.real(kS, "bit_hardness")});
+    out.move_worn = cfg.boolean(kS, "move_worn_vertices");
     out.target_depth = cfg.real_or(kS, "target_depth", 0.25 * (e.top - e.bottom));
     const double given = cfg.real("simulation", "duration");
     out.dem.duration =

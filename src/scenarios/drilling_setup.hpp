@@ -27,6 +27,7 @@ struct DrillingSetup {
   double target_depth = 0.0; // the run ends when the bit has drilled this deep
   long loose_at_start = 0;   // grains without a bond when drilling starts
   double film_damping = 0.0; // N s/m of the lubricating film (fluid = film), else 0
+  bool move_worn = false;    // [drilling] move_worn_vertices: the bit's surface recedes
 };
 
 // Builds the solver, loads [drilling] sample (a point_load sample.h5 of the same fill), and

@@ -50,3 +50,60 @@ TEST_CASE("a sphere pressed on a sliding plate wears it by Archard's law", "[mes
   CHECK(total == Approx(expected).epsilon(1e-9));
   CHECK(v.size() == static_cast<std::size_t>(plate_body.mesh().num_triangles()));
 }
+
+TEST_CASE("worn vertices: the surface recedes by the worn volume, once", "[mesh][wear]") {
+  ensure_mpi();
+  // As above (a sphere pressed on a plate sliding under it), then the wear moved into the
+  // plate's vertices. On a flat face each vertex moves straight in, by its triangles' worn
+  // volume over their area, and the volume between the old and the new surface,
+  // sum over triangles of area x the mean of its vertices' displacements, is the worn volume
+  // exactly (each triangle's volume is shared out to its three vertices and back).
+  Law law;
+  law.kn = 2e4;
+  law.mu = 0.4;
+  const double r = 0.5e-3, delta = 2e-6, u = 0.03, dt = 1e-6;
+  const dem::MaterialTable mats = table(law);
+  mesh::MeshBody body(
+      "plate", plate(0.01, 6), 1,
+      std::make_unique<mesh::ConstantMotion>(Vec3{u, 0, 0}, Vec3{0, 0, 1}, 0.0, Vec3{}), mats,
+      0.1e-3, MPI_COMM_SELF);
+  body.enable_wear({2e-3, 3e9});
+  dem::ParticleStore p;
+  p.add(0, {0.0007, -0.0003, r - delta}, r, 2500.0, 0);
+  const std::vector<std::int32_t> owned = {0};
+  for (int k = 1; k <= 4000; ++k) {
+    body.advance(k * dt, dt);
+    p.f[0] = p.t[0] = {};
+    body.add_forces(p, owned, dt);
+  }
+  const std::vector<Vec3> before = body.reference().vertices();
+  const std::vector<double> worn = body.wear_volume(MPI_COMM_SELF);
+  double total = 0.0;
+  for (double v : worn) total += v;
+  REQUIRE(total > 0.0);
+  const double deepest = body.move_worn_vertices(MPI_COMM_SELF);
+  const std::vector<Vec3>& after = body.reference().vertices();
+  const Vec3 n = body.reference().face_normal(0); // the plate's normal, towards the sphere
+  double swept = 0.0, most = 0.0;
+  bool straight = true;
+  for (std::size_t v = 0; v < after.size(); ++v) {
+    const Vec3 d = before[v] - after[v];
+    straight = straight && norm(d - n * dot(d, n)) <= 1e-15 && dot(d, n) >= 0.0;
+    most = std::max(most, dot(d, n));
+  }
+  for (int t = 0; t < body.reference().num_triangles(); ++t) {
+    const mesh::Tri& tri = body.reference().triangle(t);
+    const double area =
+        0.5 * norm(cross(before[tri[1]] - before[tri[0]], before[tri[2]] - before[tri[0]]));
+    double mean = 0.0;
+    for (int c = 0; c < 3; ++c) mean += dot(before[tri[c]] - after[tri[c]], n) / 3.0;
+    swept += area * mean;
+  }
+  INFO("worn " << total << " m3, swept " << swept << " m3, deepest " << deepest << " m");
+  CHECK(straight);
+  CHECK(swept == Approx(total).epsilon(1e-9));
+  CHECK(deepest == Approx(most).epsilon(1e-12));
+  // The current pose follows the moved reference; a second call has nothing left to move.
+  CHECK(body.mesh().num_vertices() == static_cast<int>(after.size()));
+  CHECK(body.move_worn_vertices(MPI_COMM_SELF) == 0.0);
+}
