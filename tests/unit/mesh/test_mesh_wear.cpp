@@ -13,30 +13,44 @@ TEST_CASE("Archard's law: volume k F s / H, none without load", "[mesh][wear]") 
   CHECK(mesh::archard_volume(mesh::ArchardParams{}, 10.0, 0.02) == 0.0);
 }
 
+namespace {
+
+// The sphere stays put, overlapping the plate by delta (explicit K_n, so F_n = K_n delta with no
+// normal motion to damp); the plate slides along x at u for N steps: s = u N dt.
+struct SlidingPlate {
+  static constexpr double kn = 2e4, r = 0.5e-3, delta = 2e-6, u = 0.03, dt = 1e-6;
+  static constexpr int steps = 4000;
+  mesh::ArchardParams wear{2e-3, 3e9};
+  std::unique_ptr<mesh::MeshBody> body;
+
+  SlidingPlate() {
+    Law law;
+    law.kn = kn;
+    law.mu = 0.4;
+    body = std::make_unique<mesh::MeshBody>(
+        "plate", plate(0.01, 6), 1,
+        std::make_unique<mesh::ConstantMotion>(Vec3{u, 0, 0}, Vec3{0, 0, 1}, 0.0, Vec3{}),
+        table(law), 0.1e-3, MPI_COMM_SELF);
+    body->enable_wear(wear);
+    dem::ParticleStore p;
+    p.add(0, {0.0007, -0.0003, r - delta}, r, 2500.0, 0);
+    const std::vector<std::int32_t> owned = {0};
+    for (int k = 1; k <= steps; ++k) {
+      body->advance(k * dt, dt);
+      p.f[0] = p.t[0] = {};
+      body->add_forces(p, owned, dt);
+    }
+  }
+};
+
+} // namespace
+
 TEST_CASE("a sphere pressed on a sliding plate wears it by Archard's law", "[mesh][wear]") {
   ensure_mpi();
-  // The sphere stays put, overlapping the plate by delta (explicit K_n, so F_n = K_n delta with
-  // no normal motion to damp); the plate slides along x at u for N steps: s = u N dt.
-  Law law;
-  law.kn = 2e4;
-  law.mu = 0.4;
-  const double r = 0.5e-3, delta = 2e-6, u = 0.03, dt = 1e-6;
-  const int steps = 4000;
-  const dem::MaterialTable mats = table(law);
-  mesh::MeshBody plate_body(
-      "plate", plate(0.01, 6), 1,
-      std::make_unique<mesh::ConstantMotion>(Vec3{u, 0, 0}, Vec3{0, 0, 1}, 0.0, Vec3{}), mats,
-      0.1e-3, MPI_COMM_SELF);
-  const mesh::ArchardParams wear{2e-3, 3e9};
-  plate_body.enable_wear(wear);
-  dem::ParticleStore p;
-  p.add(0, {0.0007, -0.0003, r - delta}, r, 2500.0, 0);
-  const std::vector<std::int32_t> owned = {0};
-  for (int k = 1; k <= steps; ++k) {
-    plate_body.advance(k * dt, dt);
-    p.f[0] = p.t[0] = {};
-    plate_body.add_forces(p, owned, dt);
-  }
+  const SlidingPlate run;
+  const mesh::MeshBody& plate_body = *run.body;
+  const mesh::ArchardParams& wear = run.wear;
+  using S = SlidingPlate;
   const std::vector<double> v = plate_body.wear_volume(MPI_COMM_SELF);
   double total = 0.0;
   int worn = 0;
@@ -44,7 +58,8 @@ TEST_CASE("a sphere pressed on a sliding plate wears it by Archard's law", "[mes
     total += x;
     worn += x > 0.0;
   }
-  const double expected = wear.coefficient * law.kn * delta * u * steps * dt / wear.hardness;
+  const double expected =
+      wear.coefficient * S::kn * S::delta * S::u * S::steps * S::dt / wear.hardness;
   INFO("worn " << total << " m3 over " << worn << " triangles, expected " << expected);
   CHECK(worn >= 1);
   CHECK(total == Approx(expected).epsilon(1e-9));
@@ -58,24 +73,8 @@ TEST_CASE("worn vertices: the surface recedes by the worn volume, once", "[mesh]
   // volume over their area, and the volume between the old and the new surface,
   // sum over triangles of area x the mean of its vertices' displacements, is the worn volume
   // exactly (each triangle's volume is shared out to its three vertices and back).
-  Law law;
-  law.kn = 2e4;
-  law.mu = 0.4;
-  const double r = 0.5e-3, delta = 2e-6, u = 0.03, dt = 1e-6;
-  const dem::MaterialTable mats = table(law);
-  mesh::MeshBody body(
-      "plate", plate(0.01, 6), 1,
-      std::make_unique<mesh::ConstantMotion>(Vec3{u, 0, 0}, Vec3{0, 0, 1}, 0.0, Vec3{}), mats,
-      0.1e-3, MPI_COMM_SELF);
-  body.enable_wear({2e-3, 3e9});
-  dem::ParticleStore p;
-  p.add(0, {0.0007, -0.0003, r - delta}, r, 2500.0, 0);
-  const std::vector<std::int32_t> owned = {0};
-  for (int k = 1; k <= 4000; ++k) {
-    body.advance(k * dt, dt);
-    p.f[0] = p.t[0] = {};
-    body.add_forces(p, owned, dt);
-  }
+  SlidingPlate run;
+  mesh::MeshBody& body = *run.body;
   const std::vector<Vec3> before = body.reference().vertices();
   const std::vector<double> worn = body.wear_volume(MPI_COMM_SELF);
   double total = 0.0;
