@@ -20,6 +20,18 @@ bool key_less(const Bond& a, const Bond& b) {
   return std::tie(a.lo, a.hi) < std::tie(b.lo, b.hi);
 }
 
+// gid -> slot of every copy in p, the owned copy first: a periodic image of an owned particle
+// must not take its place.
+std::unordered_map<std::int64_t, std::int32_t> slots_by_gid(const ParticleStore& p) {
+  std::unordered_map<std::int64_t, std::int32_t> at;
+  at.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!(p.flags[i] & kGhost)) at.emplace(p.gid[i], static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.flags[i] & kGhost) at.emplace(p.gid[i], static_cast<std::int32_t>(i));
+  return at;
+}
+
 } // namespace
 
 BondSet::BondSet(Domain domain, MaterialTable materials, BondParams params)
@@ -31,16 +43,9 @@ BondSet::BondSet(Domain domain, MaterialTable materials, BondParams params,
       pb_(parallel) {}
 
 void BondSet::index(const ParticleStore& p) {
-  slot_.clear();
+  slot_ = slots_by_gid(p);
   owned_flag_.assign(p.size(), 0);
-  // Owned copies first: a periodic image of an owned particle must not take its place.
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!(p.flags[i] & kGhost)) {
-      slot_[p.gid[i]] = static_cast<std::int32_t>(i);
-      owned_flag_[i] = 1;
-    }
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.flags[i] & kGhost) slot_.emplace(p.gid[i], static_cast<std::int32_t>(i));
+  for (std::size_t i = 0; i < p.size(); ++i) owned_flag_[i] = !(p.flags[i] & kGhost);
   indexed_size_ = p.size();
   ends_valid_ = false;
 }
@@ -255,29 +260,17 @@ std::unordered_set<std::int64_t> BondSet::bonded_grains() const {
   return out;
 }
 
-void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) const {
-  // Owned copies first, as index(): a periodic image must not stand for an owned grain.
-  std::unordered_map<std::int64_t, std::int32_t> at;
-  at.reserve(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!(p.flags[i] & kGhost)) at.emplace(p.gid[i], static_cast<std::int32_t>(i));
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.flags[i] & kGhost) at.emplace(p.gid[i], static_cast<std::int32_t>(i));
-  auto draw = [&](const Bond& b) {
+void BondSet::segments(const ParticleStore& p, std::vector<double>& xyz) {
+  if (!incoming_.empty()) sort_unique();
+  // By gid in `p` itself (not slot_): p may be a device backend's download, in its own order.
+  const auto at = slots_by_gid(p);
+  for (const Bond& b : bonds_) {
     const auto a = at.find(b.lo), c = at.find(b.hi);
-    if (a == at.end() || c == at.end() || (p.flags[a->second] & kGhost)) return;
+    if (a == at.end() || c == at.end() || (p.flags[a->second] & kGhost)) continue;
     const Vec3& xa = p.x[a->second];
     const Vec3 xb = xa - domain_.displacement(xa, p.x[c->second]);
     xyz.insert(xyz.end(), {xa.x, xa.y, xa.z, xb.x, xb.y, xb.z});
-  };
-  // Bonds put here and not merged yet (a checkpoint just written) are drawn too, once.
-  for (const Bond& b : bonds_) draw(b);
-  std::vector<Bond> more = incoming_;
-  std::stable_sort(more.begin(), more.end(), key_less);
-  for (std::size_t k = 0; k < more.size(); ++k)
-    if ((k == 0 || key_less(more[k - 1], more[k])) &&
-        !std::binary_search(bonds_.begin(), bonds_.end(), more[k], key_less))
-      draw(more[k]);
+  }
 }
 
 void BondSet::adopt(std::vector<Bond> intact,

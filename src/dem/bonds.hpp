@@ -71,7 +71,7 @@ public:
   // centre and the partner's nearest image, so a bond across a periodic side is drawn at its
   // lower end. For snapshots (bonds as lines in ParaView). `p` is any store holding the bonds'
   // grains (the solver's, or a device backend's download): the grains are found by gid.
-  void segments(const ParticleStore& p, std::vector<double>& xyz) const;
+  void segments(const ParticleStore& p, std::vector<double>& xyz);
   // The breaks this rank counted (at the owner of the bond's lower-gid grain), in order: the
   // fracture of a tested sample. Rank-local; gather them for output.
   const std::vector<BondBreak>& breaks() const { return breaks_; }

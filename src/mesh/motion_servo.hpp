@@ -34,6 +34,7 @@ public:
   // Travel so far along `travel` (m) and the push F read at the last step of the window (N).
   double travel() const { return servo_travel_ + after_.travel_at(t_); }
   double last_push() const { return push_; }
+  double target_force() const { return spec_.target_force; }
 
 private:
   void set_pose(double t, double speed);

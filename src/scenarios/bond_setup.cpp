@@ -138,10 +138,19 @@ BondSchedule build_bonds(const config::Config& cfg, dem::Solver& solver, std::st
   return s;
 }
 
+namespace {
+
+// Whether a step ending at time t (step dt) reaches the bonding time.
+bool reaches_bonding(const BondSchedule& s, double t, double dt) {
+  return t + 0.5 * dt >= s.time;
+}
+
+} // namespace
+
 void bond_if_due(BondSchedule& s, dem::Solver& solver, bool print) {
   if (!s.pending) return;
   const double dt = solver.settings().dt;
-  if (solver.time + 0.5 * dt < s.time) return;
+  if (!reaches_bonding(s, solver.time, dt)) return;
   s.pending = false;
   // A restart past the bonding time: the checkpoint brought the bonds.
   if (solver.time - dt > s.time + 0.5 * dt) return;
@@ -158,7 +167,7 @@ long steps_to_bonding(const BondSchedule& s, const dem::Solver& solver, long n) 
   double t = solver.time; // summed step by step, as the solver's clock
   for (long k = 1; k <= n; ++k) {
     t += dt;
-    if (t + 0.5 * dt >= s.time) return k;
+    if (reaches_bonding(s, t, dt)) return k;
   }
   return 0;
 }

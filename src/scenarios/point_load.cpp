@@ -202,9 +202,8 @@ Result run_point_load(const config::Config& cfg, const RunContext& ctx) {
   const double dt = solver.settings().dt;
   bool pressed_recorded = !s.sample.empty();
   const auto after_step = [&] {
-    if (!pressed_recorded && solver.time + 0.5 * dt >= s.times.bond) {
-      // The step that bonds: the piston's push of that step and where it stands.
-      // The step that bonds: the piston's and the floor's push of that step (the tube's
+    if (!pressed_recorded && !s.dem.bonds.pending) {
+      // The step that bonded: the piston's and the floor's push of that step (the tube's
       // friction carries the difference) and where the piston stands.
       double push[2] = {s.piston->local_force().z, -s.floor->local_force().z};
       MPI_Allreduce(MPI_IN_PLACE, push, 2, MPI_DOUBLE, MPI_SUM, ctx.comm);
@@ -218,12 +217,14 @@ Result run_point_load(const config::Config& cfg, const RunContext& ctx) {
             "pstac: point_load: bonded at a height of %.4g mm, the piston pressing %.4g "
             "kPa%s, the floor %.4g kPa\n",
             r.pressed_height * 1e3, r.stress_at_bonding * 1e-3,
-            s.servo ? fmt::format(" (target {:.4g})", s.confining_force / area * 1e-3).c_str() : "",
+            s.servo ? fmt::format(" (target {:.4g})", s.servo->target_force() / area * 1e-3).c_str()
+                    : "",
             r.floor_stress_at_bonding * 1e-3);
-      if (root && s.servo && std::abs(push[0] - s.confining_force) > 0.05 * s.confining_force)
+      const double target = s.servo ? s.servo->target_force() : 0.0;
+      if (root && s.servo && std::abs(push[0] - target) > 0.05 * target)
         std::printf("pstac: point_load: warning: the piston's stress at bonding is %.3g of "
                     "confining_pressure; the servo had not settled (a longer hold_time lets it)\n",
-                    push[0] / s.confining_force);
+                    push[0] / target);
     }
     if (std::isinf(t_load) && solver.time + 0.5 * dt >= s.times.load_start) {
       // The test starts from rest: the release leaves the free core drifting and ringing a

@@ -189,7 +189,6 @@ void add_mould(const config::Config& cfg, const Fill& fill, PointLoadSetup& out)
     auto m = std::make_unique<mesh::ServoMotion>(servo);
     m->append({T.bond, T.release_end, -back_off, 0.0});
     out.servo = m.get();
-    out.confining_force = servo.target_force;
     press = std::move(m);
   } else {
     auto m = std::make_unique<mesh::ProgramMotion>(Vec3{0.0, 0.0, -1.0}, piston.origin);

@@ -31,10 +31,8 @@ struct PointLoadSetup {
   mesh::MeshBody *tube = nullptr, *floor = nullptr, *piston = nullptr; // the mould
   mesh::MeshBody *moving = nullptr, *fixed = nullptr;                  // the platens
   mesh::ProgramMotion *moving_motion = nullptr, *fixed_motion = nullptr;
-  // With [point_load] confining_pressure > 0: the piston's servo and its target force (N).
-  mesh::ServoMotion* servo = nullptr;
-  double confining_force = 0.0;
-  io::SampleGeometry core; // the mould's core (radius, base, axis, height)
+  mesh::ServoMotion* servo = nullptr; // the piston's, with [point_load] confining_pressure > 0
+  io::SampleGeometry core;            // the mould's core (radius, base, axis, height)
   std::string sample;      // [point_load] sample: a prepared sample to test ("" = make one)
   std::string loading;     // axial or diametral
   Vec3 axis;               // loading direction, from the moving platen towards the fixed one
